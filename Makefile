@@ -1,0 +1,46 @@
+# laden: top-level commands. `make test` is the README's test command and the
+# one .ci/run calls; `make demo` runs one real case end to end with its plot.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+PYTHON ?= /usr/bin/python3
+LADEN = $(BUILD)/src/laden
+
+# Debian packages for the build, the tests and the plots.
+DEPS = cmake g++ make libtomlplusplus-dev libcli11-dev libfmt-dev libeigen3-dev \
+       nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev \
+       python3-matplotlib python3-numpy
+# Peer programs the benchmarks run side by side.
+BENCH_DEPS = lammps liggghts openfoam openmpi-bin
+
+.PHONY: deps bench-deps build test demo bench clean
+
+deps:
+	@missing=$$(for p in $(DEPS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	else echo "deps: all present"; fi
+
+bench-deps:
+	@missing=$$(for p in $(BENCH_DEPS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	else echo "bench-deps: all present"; fi
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	$(LADEN) run cases/demo/settling_bed.toml --out out/demo
+	$(PYTHON) tools/plot_series.py out/demo
+
+bench: build bench-deps
+	bash bench/run_all.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+# bench/*.cpp: one Google Benchmark executable each, linked against everything.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(bench_${name} ${source})
+  target_link_libraries(bench_${name} PRIVATE laden_run benchmark::benchmark)
+endforeach()

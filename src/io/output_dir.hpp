@@ -1,0 +1,23 @@
+// The run's output folder and its log. Nothing a run writes goes elsewhere.
+#pragma once
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace laden::io {
+
+class OutputDir {
+ public:
+  explicit OutputDir(std::filesystem::path root);  // creates the folder
+  const std::filesystem::path& root() const { return root_; }
+  // Absolute path of a file inside the folder; creates its parent folders.
+  std::filesystem::path file(const std::string& relative) const;
+  // Appends a line to log.txt and, when echo, to stdout.
+  void log(const std::string& line, bool echo = true);
+
+ private:
+  std::filesystem::path root_;
+  std::ofstream log_;
+};
+
+}  // namespace laden::io

@@ -1,0 +1,43 @@
+// VTK XML output for ParaView: .vtp point clouds (particles), .vtr rectilinear
+// grids (FVM cells) and the .pvd collection that strings frames together.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vec3.hpp"
+
+namespace laden::io {
+
+struct ScalarField {
+  std::string name;
+  std::vector<double> values;
+};
+struct VectorField {
+  std::string name;
+  std::vector<Vec3> values;
+};
+
+// Points as vertices, with per-point data (ASCII-free base64 is not needed;
+// written as "ascii" with full precision for portability and diffability).
+void write_vtp(const std::filesystem::path& file, const std::vector<Vec3>& points,
+               const std::vector<ScalarField>& scalars, const std::vector<VectorField>& vectors);
+
+// Rectilinear grid with cell data; x, y, z are the cell-face coordinates.
+void write_vtr(const std::filesystem::path& file, const std::vector<double>& x,
+               const std::vector<double>& y, const std::vector<double>& z,
+               const std::vector<ScalarField>& cell_scalars,
+               const std::vector<VectorField>& cell_vectors);
+
+// A ParaView collection; rewritten whole on each add so it is always valid.
+class PvdCollection {
+ public:
+  explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
+  void add(double time, const std::string& relative_file);
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace laden::io

@@ -1,0 +1,60 @@
+// What the run loop drives. One implementation per fluid method ("none" for
+// DEM alone, "sph", "fvm"), chosen by fluid.method through the registry.
+#pragma once
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "checkpoint.hpp"
+#include "config.hpp"
+#include "domain.hpp"
+#include "output_dir.hpp"
+
+namespace laden::run {
+
+struct FrameFile {
+  std::string collection;     // "particles" -> particles.pvd
+  std::string relative_file;  // "vtk/particles_000012.vtp"
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+  virtual double time() const = 0;
+  virtual double end_time() const = 0;
+  virtual std::uint64_t step_count() const = 0;
+  // One step (a fluid step with its DEM sub-steps). Throws NumericalError.
+  virtual void advance() = 0;
+  // Columns of series.csv after "t", and the values now.
+  virtual std::vector<std::string> series_columns() const = 0;
+  virtual std::vector<double> series_values() const = 0;
+  // Writes one VTK frame; the runner keeps the .pvd collections.
+  virtual std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) = 0;
+  // Called after every step, for case analyses that sample at set times.
+  virtual void observe(io::OutputDir&) {}
+  virtual void save(io::CheckpointWriter& out) const = 0;
+  virtual void load(io::CheckpointReader& in) = 0;
+  // Final results: writes profiles, fills the "results" object of summary.json.
+  virtual void finish(io::OutputDir& out, nlohmann::json& results) = 0;
+};
+
+using SimulationFactory =
+    std::function<std::unique_ptr<Simulation>(const Config&, const Domain&, io::OutputDir&)>;
+
+// Maps fluid.method to a factory. Built by the program, passed down; no globals.
+class SimulationRegistry {
+ public:
+  void add(const std::string& method, SimulationFactory factory) { factories_[method] = std::move(factory); }
+  std::unique_ptr<Simulation> make(const std::string& method, const Config& config,
+                                   const Domain& domain, io::OutputDir& out) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, SimulationFactory> factories_;
+};
+
+}  // namespace laden::run

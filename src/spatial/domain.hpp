@@ -1,0 +1,73 @@
+// The container, defined once for every method (paper, section "No-slip and
+// No-penetration boundary model"): an axis-aligned box, periodic axes, and wall
+// planes that the DEM uses for contacts and the SPH/FVM for boundary conditions.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config.hpp"
+#include "vec3.hpp"
+
+namespace laden {
+
+enum class WallKind {
+  no_slip,    // fluid: no-slip, no-penetration; DEM: contact wall
+  free_slip,  // fluid: no-penetration only; DEM: contact wall
+  open,       // no wall at all (free surface, open top); DEM: no contact
+};
+
+std::string to_string(WallKind kind);
+
+struct WallPlane {
+  std::string name;             // "zlo", or the [[walls]] name
+  Vec3 point;                   // a point on the plane
+  Vec3 normal;                  // unit normal pointing into the domain
+  WallKind kind = WallKind::no_slip;
+  Vec3 velocity;                // tangential wall velocity u_bc (moving walls)
+  std::optional<double> friction;     // DEM Coulomb coefficient; empty: use dem default
+  double signed_distance(const Vec3& x) const { return dot(x - point, normal); }
+};
+
+struct Domain {
+  int dimension = 3;                 // 2: x-y plane, z ignored
+  Vec3 lo, hi;
+  std::array<bool, 3> periodic{false, false, false};
+  std::vector<WallPlane> walls;      // walls of kind open are not listed
+
+  Vec3 length() const { return hi - lo; }
+  // Shortest vector equivalent to d under the periodic axes.
+  Vec3 minimum_image(Vec3 d) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double L = hi[a] - lo[a];
+      if (d[a] > 0.5 * L) d[a] -= L;
+      else if (d[a] < -0.5 * L) d[a] += L;
+    }
+    return d;
+  }
+  // Maps x back into [lo, hi) along periodic axes.
+  Vec3 wrap(Vec3 x) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double L = hi[a] - lo[a];
+      if (x[a] >= hi[a]) x[a] -= L * std::floor((x[a] - lo[a]) / L);
+      else if (x[a] < lo[a]) x[a] += L * std::ceil((lo[a] - x[a]) / L);
+      if (x[a] >= hi[a]) x[a] = lo[a];  // rounding guard
+    }
+    return x;
+  }
+  bool inside(const Vec3& x) const {
+    for (int a = 0; a < dimension; ++a)
+      if (!periodic[a] && (x[a] < lo[a] || x[a] > hi[a])) return false;
+    return true;
+  }
+};
+
+// Keys: case.dimension, domain.lo, domain.hi, domain.periodic, domain.walls and
+// the [[walls]] array (face or point/normal, fluid condition, velocity, friction).
+void declare_domain_keys(Schema& schema);
+Domain domain_from_config(const Config& config);
+
+}  // namespace laden

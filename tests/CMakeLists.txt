@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/unit/<module>/*.cpp and tests/validation/<module>/*.cpp each become one
+# executable per folder, linked against that module (and what it depends on).
+function(laden_test_folder kind module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target ${kind}_${module})
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE laden_${module} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    LADEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LADEN_BINARY="$<TARGET_FILE:laden>")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+endfunction()
+
+foreach(module core spatial io dem sph fvm coupling run)
+  laden_test_folder(unit ${module})
+  laden_test_folder(validation ${module})
+endforeach()
+
+# Command-line tests: each tests/cli/*.sh is run with the laden binary and the
+# source folder as arguments.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${cli_tests})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND bash ${script} $<TARGET_FILE:laden> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()
