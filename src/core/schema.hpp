@@ -41,6 +41,8 @@ struct KeySpec {
   KeySpec& one_of(std::vector<std::string> names) { choices = std::move(names); return *this; }
   KeySpec& size(std::size_t n) { exact_size = n; return *this; }
   KeySpec& require() { required = true; return *this; }
+  // No default and not required: read only after Config::has().
+  KeySpec& optional() { default_value = std::monostate{}; required = false; return *this; }
 
   // What a valid value looks like, e.g. "a number > 0" or "one of \"sph\", \"fvm\"".
   std::string expected() const;

@@ -8,7 +8,9 @@ namespace laden::io {
 
 class OutputDir {
  public:
-  explicit OutputDir(std::filesystem::path root);  // creates the folder
+  // The folder is created on first use, so a case that fails validation
+  // after this object exists still leaves nothing on disk.
+  explicit OutputDir(std::filesystem::path root) : root_(std::move(root)) {}
   const std::filesystem::path& root() const { return root_; }
   // Absolute path of a file inside the folder; creates its parent folders.
   std::filesystem::path file(const std::string& relative) const;
@@ -17,7 +19,7 @@ class OutputDir {
 
  private:
   std::filesystem::path root_;
-  std::ofstream log_;
+  std::ofstream log_;  // opened on first log()
 };
 
 }  // namespace laden::io

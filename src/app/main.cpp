@@ -1,0 +1,138 @@
+// The laden command line: run, check, help, --version.
+#include <omp.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "errors.hpp"
+#include "program.hpp"
+#include "runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace laden;
+
+namespace {
+
+struct CaseOptions {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+
+std::string case_name(const Config& config, const std::string& file) {
+  const auto& name = config.string("case.name");
+  return name.empty() ? fs::path(file).stem().string() : name;
+}
+
+int check_case(const CaseOptions& options) {
+  const Schema schema = app::full_schema();
+  const Config config = Config::load(options.file, options.overrides, schema);
+  const Domain domain = domain_from_config(config);
+  const auto registry = app::full_registry();
+  io::OutputDir nowhere(fs::temp_directory_path() / "laden-check-unused");  // never written
+  auto simulation = registry.make(config.string("fluid.method"), config, domain, nowhere);
+  std::cout << fmt::format("{}: valid ({} method, end time {} s)\n", options.file, config.string("fluid.method"),
+                           simulation->end_time());
+  return exit_code::ok;
+}
+
+int run_case(const CaseOptions& options, const std::string& out_option, int threads,
+             const std::string& restart) {
+  const Schema schema = app::full_schema();
+  const Config config = Config::load(options.file, options.overrides, schema);
+  const Domain domain = domain_from_config(config);
+  const std::string name = case_name(config, options.file);
+  const fs::path out_path = out_option.empty() ? fs::path("out") / name : fs::path(out_option);
+  if (!restart.empty() && !fs::exists(restart))
+    throw InputError(fmt::format("--restart {}: no such checkpoint file", restart));
+  if (!restart.empty() && fs::exists(out_path) && fs::equivalent(fs::path(restart).parent_path(), out_path))
+    throw InputError(fmt::format("--restart {}: the checkpoint lies in the output folder {}; expected a new --out "
+                                 "folder for the continued run",
+                                 restart, out_path.string()));
+  if (threads > 0) omp_set_num_threads(threads);
+
+  const auto registry = app::full_registry();
+  io::OutputDir out(out_path);  // created on first write, after validation
+  auto simulation = registry.make(config.string("fluid.method"), config, domain, out);
+
+  run::RunOptions run_options;
+  run_options.case_name = name;
+  run_options.version = LADEN_VERSION;
+  run_options.threads = omp_get_max_threads();
+  if (!restart.empty()) run_options.restart = fs::path(restart);
+  std::ofstream(out.file("case.resolved.toml")) << config.resolved_toml();
+  out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), output in {}", LADEN_VERSION, name, options.file,
+                      run_options.threads, out_path.string()));
+  return run::run_to_end(*simulation, config, out, run_options);
+}
+
+void print_keys() {
+  const Schema schema = app::full_schema();
+  for (const auto& key : schema.keys()) {
+    std::string def = std::holds_alternative<std::monostate>(key.default_value)
+                          ? (key.required ? "required" : "optional")
+                          : "default " + to_string(key.default_value);
+    std::cout << fmt::format("{:32} {} ({})\n{:32}   {}\n", key.path, key.expected(), def, "", key.doc);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"laden: unresolved particle-laden flow, DEM coupled to SPH or FVM"};
+  cli.set_version_flag("--version", std::string("laden ") + LADEN_VERSION);
+  cli.require_subcommand(0, 1);
+
+  CaseOptions case_options;
+  std::string out_dir, restart;
+  int threads = 0;
+  auto* run_cmd = cli.add_subcommand("run", "run a case");
+  run_cmd->add_option("case", case_options.file, "case file (TOML)")->required();
+  run_cmd->add_option("--out", out_dir, "output folder (default out/<case name>)");
+  run_cmd->add_option("--set", case_options.overrides, "override a key: key.path=value (repeatable)");
+  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--restart", restart, "continue from a checkpoint.bin");
+
+  CaseOptions check_options;
+  auto* check_cmd = cli.add_subcommand("check", "validate a case without running it");
+  check_cmd->add_option("case", check_options.file, "case file (TOML)")->required();
+  check_cmd->add_option("--set", check_options.overrides, "override a key: key.path=value (repeatable)");
+
+  auto* help_cmd = cli.add_subcommand("help", "show commands, or 'help keys' for every case key");
+  std::string topic;
+  help_cmd->add_option("topic", topic, "keys");
+
+  const std::string main_help = cli.help();
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? exit_code::ok : exit_code::bad_input;
+  }
+
+  try {
+    if (*run_cmd) return run_case(case_options, out_dir, threads, restart);
+    if (*check_cmd) return check_case(check_options);
+    if (*help_cmd && topic == "keys") {
+      print_keys();
+      return exit_code::ok;
+    }
+    if (*help_cmd && !topic.empty()) {
+      std::cerr << "laden help: unknown topic '" << topic << "': expected 'keys'\n";
+      return exit_code::bad_input;
+    }
+    std::cout << main_help;
+    return exit_code::ok;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return exit_code::bad_input;
+  } catch (const NumericalError& e) {
+    std::cerr << "numerical failure: " << e.what() << '\n';
+    return exit_code::numerical_failure;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << '\n';
+    return exit_code::internal;
+  }
+}

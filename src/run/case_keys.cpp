@@ -1,0 +1,22 @@
+#include "case_keys.hpp"
+
+namespace laden::run {
+
+void declare_case_keys(Schema& schema) {
+  schema.string("case.name", "", "name of the case; default: the file name without .toml");
+  schema.real("case.end_time", "simulated time to run to, s").positive();
+  schema.real("case.output_interval", 0.0, "simulated time between VTK frames, s; 0: first and last only")
+      .non_negative();
+  schema.real("case.series_interval", 0.0, "simulated time between rows of series.csv, s; 0: end_time/500")
+      .non_negative();
+  schema.real("case.checkpoint_interval", 0.0, "simulated time between checkpoints, s; 0: end_time/10")
+      .non_negative();
+  schema.real("case.progress_interval", 2.0, "wall-clock seconds between progress lines").positive();
+
+  schema.string("fluid.method", "none", "fluid solver: none (DEM alone), sph or fvm").one_of({"none", "sph", "fvm"});
+  schema.real("fluid.density", 1000.0, "fluid density rho_f, kg/m^3").positive();
+  schema.real("fluid.viscosity", 1.0e-3, "dynamic viscosity mu, Pa s").positive();
+  schema.vec3("fluid.gravity", Vec3{0.0, 0.0, -9.81}, "body force on the fluid, m/s^2");
+}
+
+}  // namespace laden::run

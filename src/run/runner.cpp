@@ -1,0 +1,227 @@
+#include "runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "csv_writer.hpp"
+#include "errors.hpp"
+#include "vtk_writer.hpp"
+
+namespace laden::run {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Event times are multiples of an interval; counters, not sums, keep them exact.
+struct Schedule {
+  double interval = 0.0;
+  std::uint64_t next = 0;  // index of the next event
+  bool due(double t) const { return interval > 0.0 && t >= next * interval - 1e-9 * interval; }
+  void advance_past(double t) {
+    while (due(t)) ++next;
+  }
+};
+
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const auto s = static_cast<long>(seconds + 0.5);
+  if (s >= 3600) return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
+  return fmt::format("{:02d}:{:02d}", s / 60, s % 60);
+}
+
+nlohmann::json parameters_json(const Config& config) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [path, value] : config.resolved()) {
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::monostate>) {
+          } else if constexpr (std::is_same_v<T, Vec3>) {
+            params[path] = {v.x, v.y, v.z};
+          } else {
+            params[path] = v;
+          }
+        },
+        value);
+  }
+  return params;
+}
+
+class RunLoop {
+ public:
+  RunLoop(Simulation& sim, const Config& config, io::OutputDir& out, const RunOptions& options)
+      : sim_(sim), config_(config), out_(out), options_(options) {
+    const double end = sim.end_time();
+    series_.interval = config.real("case.series_interval") > 0 ? config.real("case.series_interval") : end / 500.0;
+    frames_.interval = config.real("case.output_interval");
+    checkpoints_.interval =
+        config.real("case.checkpoint_interval") > 0 ? config.real("case.checkpoint_interval") : end / 10.0;
+    progress_interval_ = config.real("case.progress_interval");
+  }
+
+  int run() {
+    const auto start = Clock::now();
+    if (options_.restart) restore(*options_.restart);
+    open_series();
+    if (!options_.restart) {
+      sample_series();
+      write_frame();
+    }
+    series_.advance_past(sim_.time());
+    frames_.advance_past(sim_.time());
+    checkpoints_.advance_past(sim_.time());
+
+    const double t_start = sim_.time();
+    const std::uint64_t steps_start = sim_.step_count();
+    auto last_progress = start;
+    bool frame_now = false;
+    const double end = sim_.end_time();
+    try {
+      while (sim_.time() < end - 1e-12 * end) {
+        sim_.advance();
+        if (!std::isfinite(sim_.time()))
+          throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
+        sim_.observe(out_);
+        if (series_.due(sim_.time())) {
+          sample_series();
+          series_.advance_past(sim_.time());
+        }
+        frame_now = frames_.due(sim_.time());
+        if (frame_now) {
+          write_frame();
+          frames_.advance_past(sim_.time());
+        }
+        if (checkpoints_.due(sim_.time())) {
+          checkpoints_.advance_past(sim_.time());
+          write_checkpoint();
+        }
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() >= progress_interval_) {
+          last_progress = now;
+          progress(start, now, t_start, steps_start);
+        }
+      }
+    } catch (const NumericalError& e) {
+      series_file_->flush();
+      out_.log(fmt::format("numerical failure at t = {:.6g} s, step {}: {}", sim_.time(), sim_.step_count(),
+                           e.what()));
+      out_.log("the last good checkpoint is " + out_.file("checkpoint.bin").string());
+      write_summary(start, "failed", e.what(), nullptr);
+      return exit_code::numerical_failure;
+    }
+    if (!frame_now) write_frame();
+    write_checkpoint();
+    nlohmann::json results = nlohmann::json::object();
+    sim_.finish(out_, results);
+    series_file_->flush();
+    progress(start, Clock::now(), t_start, steps_start);
+    write_summary(start, "completed", "", &results);
+    return exit_code::ok;
+  }
+
+ private:
+  void open_series() {
+    auto columns = sim_.series_columns();
+    columns.insert(columns.begin(), "t");
+    series_file_ = std::make_unique<io::CsvWriter>(out_.file("series.csv"), columns);
+  }
+
+  void sample_series() {
+    auto values = sim_.series_values();
+    values.insert(values.begin(), sim_.time());
+    series_file_->row(values);
+  }
+
+  void write_frame() {
+    for (const auto& f : sim_.write_frame(out_, frame_)) {
+      auto it = collections_.find(f.collection);
+      if (it == collections_.end())
+        it = collections_.emplace(f.collection, io::PvdCollection(out_.file(f.collection + ".pvd"))).first;
+      it->second.add(sim_.time(), f.relative_file);
+    }
+    ++frame_;
+  }
+
+  void write_checkpoint() {
+    io::CheckpointWriter writer(out_.file("checkpoint.bin"));
+    writer.tag("laden-checkpoint");
+    writer.text(options_.case_name);
+    writer.value(frame_);
+    writer.value(series_.next);
+    writer.value(frames_.next);
+    writer.value(checkpoints_.next);
+    sim_.save(writer);
+    writer.commit();
+  }
+
+  void restore(const std::filesystem::path& file) {
+    io::CheckpointReader reader(file);
+    reader.tag("laden-checkpoint");
+    const std::string name = reader.text();
+    if (name != options_.case_name)
+      throw InputError(fmt::format("--restart {}: checkpoint of case '{}', expected '{}'", file.string(), name,
+                                   options_.case_name));
+    frame_ = reader.value<int>();
+    series_.next = reader.value<std::uint64_t>();
+    frames_.next = reader.value<std::uint64_t>();
+    checkpoints_.next = reader.value<std::uint64_t>();
+    sim_.load(reader);
+    reader.tag("end");
+    out_.log(fmt::format("restarted from {} at t = {:.9g} s, step {}", file.string(), sim_.time(),
+                         sim_.step_count()));
+  }
+
+  void progress(Clock::time_point start, Clock::time_point now, double t_start, std::uint64_t steps_start) {
+    const double wall = std::chrono::duration<double>(now - start).count();
+    const double done = sim_.time() - t_start;
+    const double remaining = sim_.end_time() - sim_.time();
+    const double eta = done > 0 ? wall * remaining / done : NAN;
+    const double rate = wall > 0 ? (sim_.step_count() - steps_start) / wall : 0.0;
+    out_.log(fmt::format("t = {:.5g} / {:.5g} s ({:5.1f}%)  {:.0f} steps/s  elapsed {}  ETA {}", sim_.time(),
+                         sim_.end_time(), 100.0 * sim_.time() / sim_.end_time(), rate, clock_text(wall),
+                         clock_text(eta)),
+             !options_.quiet);
+  }
+
+  void write_summary(Clock::time_point start, const std::string& status, const std::string& message,
+                     const nlohmann::json* results) {
+    nlohmann::json summary;
+    summary["case"] = options_.case_name;
+    summary["status"] = status;
+    if (!message.empty()) summary["error"] = message;
+    summary["laden_version"] = options_.version;
+    summary["fluid_method"] = config_.string("fluid.method");
+    summary["threads"] = options_.threads;
+    summary["time"] = sim_.time();
+    summary["steps"] = sim_.step_count();
+    summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
+    if (options_.restart) summary["restarted_from"] = options_.restart->string();
+    summary["results"] = results ? *results : nlohmann::json::object();
+    summary["parameters"] = parameters_json(config_);
+    std::ofstream(out_.file("summary.json")) << summary.dump(2) << '\n';
+  }
+
+  Simulation& sim_;
+  const Config& config_;
+  io::OutputDir& out_;
+  const RunOptions& options_;
+  Schedule series_, frames_, checkpoints_;
+  double progress_interval_ = 2.0;
+  int frame_ = 0;
+  std::unique_ptr<io::CsvWriter> series_file_;
+  std::map<std::string, io::PvdCollection> collections_;
+};
+
+}  // namespace
+
+int run_to_end(Simulation& simulation, const Config& config, io::OutputDir& out, const RunOptions& options) {
+  RunLoop loop(simulation, config, out, options);
+  return loop.run();
+}
+
+}  // namespace laden::run

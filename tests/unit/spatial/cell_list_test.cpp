@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cell_list.hpp"
+#include "errors.hpp"
+
+namespace laden {
+namespace {
+
+Domain box(bool periodic_x) {
+  Domain d;
+  d.lo = {0, 0, 0};
+  d.hi = {1, 0.6, 0.5};
+  d.periodic = {periodic_x, false, false};
+  return d;
+}
+
+// The cell list must find exactly the pairs a brute-force search finds.
+void compare_with_brute_force(const Domain& domain, double radius) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x(400);
+  for (auto& p : x) p = {domain.lo.x + u(rng) * domain.length().x, domain.lo.y + u(rng) * domain.length().y,
+                         domain.lo.z + u(rng) * domain.length().z};
+  CellList cells(domain, radius);
+  cells.build(x);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> found;
+    cells.for_each_near(x[i], radius, [&](std::uint32_t j, const Vec3& d, double r2) {
+      EXPECT_NEAR(r2, norm2(d), 1e-15);
+      found.push_back(j);
+    });
+    std::vector<std::uint32_t> expected;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (norm2(domain.minimum_image(x[i] - x[j])) < radius * radius) expected.push_back(static_cast<std::uint32_t>(j));
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, expected) << "point " << i;
+  }
+}
+
+TEST(CellList, MatchesBruteForceInABox) { compare_with_brute_force(box(false), 0.12); }
+TEST(CellList, MatchesBruteForceAcrossPeriodicSides) { compare_with_brute_force(box(true), 0.12); }
+TEST(CellList, MatchesBruteForceWithFewPeriodicCells) { compare_with_brute_force(box(true), 0.4); }
+
+TEST(CellList, PeriodicImageOffsetPointsAcrossTheBoundary) {
+  Domain d = box(true);
+  std::vector<Vec3> x{{0.01, 0.3, 0.25}, {0.99, 0.3, 0.25}};
+  CellList cells(d, 0.1);
+  cells.build(x);
+  int hits = 0;
+  cells.for_each_near(x[0], 0.05, [&](std::uint32_t j, const Vec3& dx, double) {
+    if (j == 1) {
+      EXPECT_NEAR(dx.x, 0.02, 1e-12);
+      ++hits;
+    }
+  });
+  EXPECT_EQ(hits, 1);
+}
+
+TEST(CellList, RejectsPeriodicAxisShorterThanTwoRadii) {
+  Domain d = box(true);
+  EXPECT_THROW(CellList(d, 0.6), InputError);
+}
+
+TEST(Domain, WrapMapsIntoTheBox) {
+  Domain d = box(true);
+  EXPECT_NEAR(d.wrap({1.25, 0.1, 0.1}).x, 0.25, 1e-15);
+  EXPECT_NEAR(d.wrap({-0.25, 0.1, 0.1}).x, 0.75, 1e-15);
+  EXPECT_NEAR(d.wrap({1.25, 0.7, 0.1}).y, 0.7, 1e-15);  // non-periodic axis untouched
+}
+
+}  // namespace
+}  // namespace laden
