@@ -10,12 +10,8 @@ namespace laden {
 
 namespace {
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+// Shortest text that reads back to the same double.
+std::string number_text(double v) { return fmt::format("{}", v); }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
