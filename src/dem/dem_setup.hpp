@@ -1,0 +1,29 @@
+// Case-file keys of the solid phase (solids.*: particles, generators,
+// gravity) and of the DEM method (dem.*: contact model, time step, neighbour
+// list), and the builder that turns a validated Config into a DemSolver.
+// Every fluid method uses the same builder, so the DEM is defined once.
+#pragma once
+#include <memory>
+
+#include "config.hpp"
+#include "dem_solver.hpp"
+#include "domain.hpp"
+
+namespace laden::dem {
+
+void declare_keys(Schema& schema);
+
+// The pieces a solver is built from; exposed for tests and for drivers that
+// adjust settings (e.g. the ambient density of a coupled run).
+struct DemSetup {
+  ContactModel model;
+  SolverSettings settings;
+  ParticleStore particles;
+  double contact_time = 0.0;  // of the stiffest pair (the lightest spheres), s
+};
+
+// Cross-key checks use config.fail (InputError with the key's location).
+DemSetup setup_from_config(const Config& config, const Domain& domain);
+std::unique_ptr<DemSolver> make_solver(const Config& config, const Domain& domain);
+
+}  // namespace laden::dem

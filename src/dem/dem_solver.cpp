@@ -1,0 +1,304 @@
+#include "dem_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "errors.hpp"
+#include "gravity_ramp.hpp"
+
+namespace laden::dem {
+
+DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles)
+    : domain_(domain),
+      model_(std::move(model)),
+      settings_(settings),
+      particles_(std::move(particles)),
+      neighbours_(domain, settings.skin) {
+  if (!(settings_.time_step > 0.0)) throw std::invalid_argument("DemSolver: time_step must be > 0");
+  if (!(settings_.skin >= 0.0)) throw std::invalid_argument("DemSolver: skin must be >= 0");
+  for (int a = 0; a < 3; ++a) any_periodic_ = any_periodic_ || domain_.periodic[a];
+  walls_ = domain_.walls.size();
+  for (const auto& w : domain_.walls) wall_mu_.push_back(w.friction.value_or(settings_.wall_friction));
+  clumps_.build(particles_, domain_);
+  for (std::size_t i = 0; i < particles_.owned(); ++i)
+    if (particles_.clump[i] == no_clump) particles_.position[i] = domain_.wrap(particles_.position[i]);
+  wall_history_.assign(particles_.size() * walls_, Vec3{});
+  for (std::size_t i = 0; i < particles_.owned(); ++i)
+    if (!is_finite(particles_.position[i]) || !domain_.inside(particles_.position[i])) fail_position(i);
+  rebuild_neighbours();
+  compute_forces(0.0, 0.0);
+  clumps_.gather(particles_);
+}
+
+double DemSolver::gravity_factor() const { return gravity_ramp(time_, settings_.t_damp); }
+
+void DemSolver::rebuild_neighbours() {
+  const int every = settings_.sort_interval;
+  const bool sort = every > 0 && neighbours_.rebuild_count() % static_cast<std::size_t>(every) == 0;
+  neighbours_.rebuild(particles_, sort);
+  if (!sort) return;
+  const auto new_to_old = neighbours_.new_to_old();
+  if (walls_ > 0) {
+    std::vector<Vec3> moved(wall_history_.size());
+    for (std::size_t i = 0; i < new_to_old.size(); ++i)
+      for (std::size_t w = 0; w < walls_; ++w) moved[i * walls_ + w] = wall_history_[new_to_old[i] * walls_ + w];
+    wall_history_.swap(moved);
+  }
+  clumps_.remap(neighbours_.old_to_new());
+}
+
+int DemSolver::advance(double interval) {
+  if (!(interval > 0.0)) return 0;
+  const int n = std::max(1, static_cast<int>(std::ceil(interval / settings_.time_step * (1.0 - 1e-12))));
+  const double dt = interval / n;
+  for (int k = 0; k < n; ++k) step(dt);
+  return n;
+}
+
+void DemSolver::step(double dt) {
+  const double half = 0.5 * dt;
+  ParticleStore& p = particles_;
+  const auto n = static_cast<std::ptrdiff_t>(p.owned());
+
+  clumps_.kick(half);
+  clumps_.drift(dt, p, domain_);
+
+  // Opening half kick and drift of free spheres; guards; largest displacement
+  // since the last neighbour build.
+  const auto reference = neighbours_.reference_position();
+  double max_move2 = 0.0;
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_move2) reduction(| : bad)
+  for (std::ptrdiff_t is = 0; is < n; ++is) {
+    const auto i = static_cast<std::size_t>(is);
+    if (!p.fixed[i] && p.clump[i] == no_clump) {
+      p.velocity[i] += p.force[i] * (half / p.mass[i]);
+      p.angular_velocity[i] += p.torque[i] * (half / p.moment_of_inertia[i]);
+      Vec3 x = p.position[i] + p.velocity[i] * dt;
+      if (any_periodic_) x = domain_.wrap(x);
+      p.position[i] = x;
+    }
+    const Vec3& x = p.position[i];
+    if (!is_finite(x) || !domain_.inside(x)) bad = 1;
+    const Vec3 d = any_periodic_ ? domain_.minimum_image(x - reference[i]) : x - reference[i];
+    max_move2 = std::max(max_move2, norm2(d));
+  }
+  time_ += dt;
+  ++steps_;
+  if (bad)
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (!is_finite(p.position[i]) || !domain_.inside(p.position[i])) fail_position(i);
+
+  const double trigger = 0.5 * settings_.skin;
+  if (max_move2 > trigger * trigger) rebuild_neighbours();
+
+  compute_forces(dt, half);
+  if (!clumps_.empty()) {
+    clumps_.gather(p);
+    clumps_.kick(half);
+    clumps_.place_member_velocities(p);
+    const std::size_t c = clumps_.first_non_finite();
+    if (c < clumps_.count()) fail_velocity(clumps_.members(c)[0]);
+  }
+}
+
+void DemSolver::compute_forces(double dt_history, double half_kick) {
+  model_.visit([&](const auto& normal, const auto& damping, const auto& tangential) {
+    if (any_periodic_)
+      pair_forces<true>(normal, damping, tangential, dt_history);
+    else
+      pair_forces<false>(normal, damping, tangential, dt_history);
+    gather_forces(normal, damping, tangential, dt_history, half_kick);
+  });
+}
+
+// Every candidate pair of the neighbour list: force on the lower index,
+// n x F_t for the torques, and the updated tangential history.
+template <bool Periodic, class N, class D, class T>
+void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangential, double dt_history) {
+  const ParticleStore& p = particles_;
+  const auto start = neighbours_.start();
+  const auto partner = neighbours_.partner();
+  Vec3* history = neighbours_.history().data();
+  Vec3* pair_force = neighbours_.pair_force().data();
+  Vec3* pair_cross = neighbours_.pair_n_cross_ft().data();
+  std::uint8_t* touching = neighbours_.touching().data();
+  const Vec3* x = p.position.data();
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
+  const double* radius = p.radius.data();
+  const double* inverse_mass = p.contact_inverse_mass.data();
+  const double mu = settings_.friction;
+  const Domain& domain = domain_;
+  const auto n = static_cast<std::ptrdiff_t>(start.size()) - 1;
+
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t is = 0; is < n; ++is) {
+    const auto i = static_cast<std::size_t>(is);
+    const Vec3 xi = x[i];
+    const double ri = radius[i];
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      Vec3 d = xi - x[j];
+      if constexpr (Periodic) d = domain.minimum_image(d);
+      const double r2 = norm2(d);
+      const double reach = ri + radius[j];
+      if (r2 >= reach * reach) {
+        if (touching[k]) {
+          touching[k] = 0;
+          history[k] = Vec3{};
+          pair_force[k] = Vec3{};
+          pair_cross[k] = Vec3{};
+        }
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const Vec3 normal_dir = r > 0.0 ? d / r : Vec3{0.0, 0.0, 1.0};
+      const double m_eff = 1.0 / (inverse_mass[i] + inverse_mass[j]);
+      const ContactResult c = evaluate_contact(normal, damping, tangential, normal_dir, reach - r, v[i] - v[j],
+                                               ri * w[i] + radius[j] * w[j], m_eff, mu, dt_history, history[k]);
+      pair_force[k] = c.force;
+      pair_cross[k] = c.n_cross_ft;
+      touching[k] = 1;
+    }
+  }
+}
+
+// Per sphere: pair contributions in a fixed order, walls, gravity (eq:f_g_damping)
+// and the external force; then the closing half kick of free spheres.
+template <class N, class D, class T>
+void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangential, double dt_history,
+                              double half_kick) {
+  ParticleStore& p = particles_;
+  const auto gather_start = neighbours_.gather_start();
+  const auto gather_entry = neighbours_.gather_entry();
+  const Vec3* pair_force = neighbours_.pair_force().data();
+  const Vec3* pair_cross = neighbours_.pair_n_cross_ft().data();
+  const std::uint8_t* touching = neighbours_.touching().data();
+  const double xi = gravity_factor();
+  const Vec3 g = settings_.gravity;
+  const double rho_amb = settings_.ambient_density;
+  const std::size_t walls = walls_;
+  const auto& planes = domain_.walls;
+  const std::size_t max_contacts = settings_.max_contacts;
+  const auto n = static_cast<std::ptrdiff_t>(p.owned());
+  int bad_velocity = 0, crowded = 0;
+
+#pragma omp parallel for schedule(static) reduction(| : bad_velocity, crowded)
+  for (std::ptrdiff_t is = 0; is < n; ++is) {
+    const auto i = static_cast<std::size_t>(is);
+    const double ri = p.radius[i];
+    Vec3 f = p.external_force[i] + ramped_gravity_force(g, p.volume[i], p.density[i], rho_amb, xi);
+    Vec3 t;
+    std::size_t contacts = 0;
+    for (std::uint32_t e = gather_start[i]; e < gather_start[i + 1]; ++e) {
+      const std::uint32_t k = gather_entry[e] >> 1;
+      if (gather_entry[e] & 1u)
+        f -= pair_force[k];
+      else
+        f += pair_force[k];
+      t -= ri * pair_cross[k];
+      contacts += touching[k];
+    }
+    if (walls > 0 && !p.fixed[i]) {
+      const double m_eff = 1.0 / p.contact_inverse_mass[i];
+      for (std::size_t wi = 0; wi < walls; ++wi) {
+        const WallPlane& wall = planes[wi];
+        Vec3& history = wall_history_[i * walls + wi];
+        const double overlap = ri - wall.signed_distance(p.position[i]);
+        if (overlap <= 0.0) {
+          history = Vec3{};
+          continue;
+        }
+        const ContactResult c = evaluate_contact(normal, damping, tangential, wall.normal, overlap,
+                                                 p.velocity[i] - wall.velocity, ri * p.angular_velocity[i], m_eff,
+                                                 wall_mu_[wi], dt_history, history);
+        f += c.force;
+        t -= ri * c.n_cross_ft;
+        ++contacts;
+      }
+    }
+    p.force[i] = f;
+    p.torque[i] = t;
+    if (contacts > max_contacts) crowded = 1;
+    if (half_kick > 0.0 && !p.fixed[i] && p.clump[i] == no_clump) {
+      p.velocity[i] += f * (half_kick / p.mass[i]);
+      p.angular_velocity[i] += t * (half_kick / p.moment_of_inertia[i]);
+      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) bad_velocity = 1;
+    }
+  }
+  if (crowded)
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (contacts_of(i) > max_contacts) fail_contacts(i);
+  if (bad_velocity)
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) fail_velocity(i);
+}
+
+std::size_t DemSolver::contacts_of(std::size_t i) const {
+  std::size_t contacts = 0;
+  const auto gather_start = neighbours_.gather_start();
+  const auto gather_entry = neighbours_.gather_entry();
+  for (std::uint32_t e = gather_start[i]; e < gather_start[i + 1]; ++e)
+    contacts += neighbours_.touching()[gather_entry[e] >> 1];
+  if (!particles_.fixed[i])
+    for (const auto& wall : domain_.walls)
+      if (particles_.radius[i] - wall.signed_distance(particles_.position[i]) > 0.0) ++contacts;
+  return contacts;
+}
+
+ContactCounts DemSolver::contact_counts() const {
+  ContactCounts counts;
+  const ParticleStore& p = particles_;
+  const auto start = neighbours_.start();
+  const auto partner = neighbours_.partner();
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      if (!neighbours_.touching()[k]) continue;
+      ++counts.pairs;
+      const std::uint32_t j = partner[k];
+      const double r = norm(domain_.minimum_image(p.position[i] - p.position[j]));
+      const double ratio = (p.radius[i] + p.radius[j] - r) / std::min(p.radius[i], p.radius[j]);
+      counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, ratio);
+    }
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    if (p.fixed[i]) continue;
+    for (const auto& wall : domain_.walls) {
+      const double overlap = p.radius[i] - wall.signed_distance(p.position[i]);
+      if (overlap <= 0.0) continue;
+      ++counts.walls;
+      counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, overlap / p.radius[i]);
+    }
+  }
+  return counts;
+}
+
+void DemSolver::fail_position(std::size_t i) const {
+  const Vec3& x = particles_.position[i];
+  const Vec3& lo = domain_.lo;
+  const Vec3& hi = domain_.hi;
+  if (!is_finite(x))
+    throw NumericalError(fmt::format("t = {:.9g} s: sphere {} has a non-finite position ({}, {}, {}); expected "
+                                     "finite values (reduce dem.time_step?)",
+                                     time_, particles_.id[i], x.x, x.y, x.z));
+  throw NumericalError(fmt::format("t = {:.9g} s: sphere {} left the domain at position ({:.6g}, {:.6g}, {:.6g}); "
+                                   "expected inside [{}, {}, {}] - [{}, {}, {}] on the non-periodic axes",
+                                   time_, particles_.id[i], x.x, x.y, x.z, lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
+}
+
+void DemSolver::fail_velocity(std::size_t i) const {
+  const Vec3& v = particles_.velocity[i];
+  throw NumericalError(fmt::format("t = {:.9g} s: sphere {} has a non-finite velocity ({}, {}, {}) or angular "
+                                   "velocity; expected finite values (reduce dem.time_step?)",
+                                   time_, particles_.id[i], v.x, v.y, v.z));
+}
+
+void DemSolver::fail_contacts(std::size_t i) const {
+  throw NumericalError(fmt::format("t = {:.9g} s: sphere {} has {} contacts, more than dem.max_contacts = {}; "
+                                   "expected fewer (overlapping spheres or a too soft contact?)",
+                                   time_, particles_.id[i], contacts_of(i), settings_.max_contacts));
+}
+
+}  // namespace laden::dem

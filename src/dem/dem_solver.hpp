@@ -1,0 +1,112 @@
+// The DEM solver: Newton's law for each sphere, eq:sp_newton,
+//   m_i du_i/dt = F_i^c + F_i^g + F_i^int,
+// with contact forces summed over neighbours (eq:ContactSum) and walls,
+// gravity ramped by eq:f_g_damping / eq:t_damp, and F^int an external force
+// array the coupling fills (ParticleStore::external_force). Torque comes from
+// the tangential contact forces. Rigid clumps move as one body.
+//
+// Time integration: velocity Verlet (kick-drift-force-kick), second order;
+// contact forces use the half-step velocities, as in LAMMPS. A coupled driver
+// calls advance(dt_fluid), which takes the sub-steps needed.
+//
+// Deterministic: for given inputs the results are bit-identical for any thread
+// count (pair forces are stored per pair, then gathered in a fixed order).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "clumps.hpp"
+#include "contact_model.hpp"
+#include "domain.hpp"
+#include "neighbour_list.hpp"
+#include "particle_store.hpp"
+
+namespace laden::dem {
+
+struct SolverSettings {
+  double time_step = 0.0;        // s
+  double skin = 0.0;             // neighbour-list skin, m
+  Vec3 gravity{0.0, 0.0, -9.81}; // m/s^2
+  double t_damp = 0.0;           // eq:t_damp ramp time, 0 = no ramp
+  double ambient_density = 0.0;  // rho_amb in eq:f_g_damping (rho_f when coupled)
+  double friction = 0.5;         // sphere-sphere Coulomb coefficient
+  double wall_friction = 0.5;    // sphere-wall, for walls without their own
+  std::size_t max_contacts = 32; // per sphere, beyond that: NumericalError
+  int sort_interval = 1;         // sort by cell every N neighbour rebuilds, 0 = never
+};
+
+struct ContactCounts {
+  std::size_t pairs = 0;  // sphere-sphere contacts
+  std::size_t walls = 0;  // sphere-wall contacts
+  double max_overlap_ratio = 0.0;  // largest overlap / smaller radius
+};
+
+class DemSolver {
+ public:
+  // Builds clumps from the spheres' clump indices, the neighbour list and the
+  // forces at t = 0. Throws InputError (e.g. a periodic axis too short).
+  DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles);
+
+  // One velocity-Verlet step of dt. Throws NumericalError on NaN, a sphere
+  // leaving the domain or too many contacts per sphere.
+  void step(double dt);
+  void step() { step(settings_.time_step); }
+  // Sub-steps of at most time_step that cover interval exactly; returns their number.
+  int advance(double interval);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return steps_; }
+  double time_step() const { return settings_.time_step; }
+  double gravity_factor() const;  // xi(t) of eq:t_damp, now
+
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  const ClumpSet& clumps() const { return clumps_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const ContactModel& contact_model() const { return model_; }
+  const SolverSettings& settings() const { return settings_; }
+  const Domain& domain() const { return domain_; }
+  void set_ambient_density(double rho) { settings_.ambient_density = rho; }
+
+  ContactCounts contact_counts() const;
+  // Tangential history of sphere i with wall w.
+  const Vec3& wall_history(std::size_t i, std::size_t w) const { return wall_history_[i * walls_ + w]; }
+
+  // Every piece of state a bit-exact restart needs, in a fixed order.
+  template <class Visitor> void visit_state(Visitor&& v) {
+    v(time_); v(steps_);
+    particles_.visit_state(v);
+    clumps_.visit_state(v);
+    neighbours_.visit_state(v);
+    v(wall_history_);
+  }
+
+ private:
+  void rebuild_neighbours();
+  // Contact, gravity and external forces at the current state; with
+  // half_kick > 0 also the closing half kick of free spheres.
+  void compute_forces(double dt_history, double half_kick);
+  template <bool Periodic, class N, class D, class T>
+  void pair_forces(const N& normal, const D& damping, const T& tangential, double dt_history);
+  template <class N, class D, class T>
+  void gather_forces(const N& normal, const D& damping, const T& tangential, double dt_history, double half_kick);
+  [[noreturn]] void fail_position(std::size_t i) const;
+  [[noreturn]] void fail_velocity(std::size_t i) const;
+  [[noreturn]] void fail_contacts(std::size_t i) const;
+  std::size_t contacts_of(std::size_t i) const;
+
+  Domain domain_;
+  ContactModel model_;
+  SolverSettings settings_;
+  ParticleStore particles_;
+  ClumpSet clumps_;
+  NeighbourList neighbours_;
+  std::size_t walls_ = 0;
+  std::vector<double> wall_mu_;
+  std::vector<Vec3> wall_history_;  // sphere-major: [i * walls + w]
+  bool any_periodic_ = false;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace laden::dem

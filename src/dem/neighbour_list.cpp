@@ -1,0 +1,126 @@
+#include "neighbour_list.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace laden::dem {
+
+namespace {
+
+bool may_touch(const ParticleStore& p, std::uint32_t a, std::uint32_t b) {
+  if (p.fixed[a] && p.fixed[b]) return false;
+  return p.clump[a] == no_clump || p.clump[a] != p.clump[b];
+}
+
+}  // namespace
+
+void NeighbourList::rebuild(ParticleStore& p, bool sort) {
+  const std::size_t n = p.size();
+  double max_radius = 0.0;
+  for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
+  const double cutoff = std::max(2.0 * max_radius + skin_, 1e-300);
+  if (!cells_ || cutoff != cell_cutoff_) {
+    cells_.emplace(domain_, cutoff);
+    cell_cutoff_ = cutoff;
+  }
+  cells_->build(p.position);
+
+  new_to_old_.resize(n);
+  old_to_new_.resize(n);
+  if (sort && p.owned() == n) {
+    const auto order = cells_->order();
+    std::copy(order.begin(), order.end(), new_to_old_.begin());
+  } else {
+    std::iota(new_to_old_.begin(), new_to_old_.end(), 0u);
+  }
+  for (std::size_t i = 0; i < n; ++i) old_to_new_[new_to_old_[i]] = static_cast<std::uint32_t>(i);
+
+  // Keep the previous list (in the indices before this rebuild) for the histories.
+  std::swap(old_start_, start_);
+  std::swap(old_partner_, partner_);
+  std::swap(old_history_, history_);
+  const bool had_list = old_start_.size() == n + 1;
+
+  // Two passes over the cell list, in the new order: count, then fill.
+  const auto ns = static_cast<std::ptrdiff_t>(n);
+  counts_.assign(n + 1, 0);
+  const CellList& cells = *cells_;
+  const double skin = skin_;
+  auto visit_pairs = [&](std::uint32_t i, auto&& emit) {
+    const std::uint32_t oi = new_to_old_[i];
+    const Vec3 xi = p.position[oi];
+    const double ri = p.radius[oi];
+    cells.for_each_near(xi, cutoff, [&](std::uint32_t oj, const Vec3&, double r2) {
+      const std::uint32_t j = old_to_new_[oj];
+      if (j <= i || !may_touch(p, oi, oj)) return;
+      const double reach = ri + p.radius[oj] + skin;
+      if (r2 < reach * reach) emit(j);
+    });
+  };
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t is = 0; is < ns; ++is) {
+    std::uint32_t c = 0;
+    visit_pairs(static_cast<std::uint32_t>(is), [&](std::uint32_t) { ++c; });
+    counts_[is + 1] = c;
+  }
+  start_.resize(n + 1);
+  start_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + counts_[i + 1];
+  const std::size_t pairs = start_[n];
+  partner_.resize(pairs);
+  history_.assign(pairs, Vec3{});
+  pair_force_.assign(pairs, Vec3{});
+  pair_n_cross_ft_.assign(pairs, Vec3{});
+  touching_.assign(pairs, 0);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t is = 0; is < ns; ++is) {
+    const auto i = static_cast<std::uint32_t>(is);
+    std::uint32_t k = start_[i];
+    visit_pairs(i, [&](std::uint32_t j) { partner_[k++] = j; });
+    std::sort(partner_.begin() + start_[i], partner_.begin() + start_[i + 1]);
+    if (!had_list) continue;
+    // Carry the tangential histories over: the pair was stored under the smaller old index.
+    for (std::uint32_t m = start_[i]; m < start_[i + 1]; ++m) {
+      const std::uint32_t oi = new_to_old_[i], oj = new_to_old_[partner_[m]];
+      const std::uint32_t a = std::min(oi, oj), b = std::max(oi, oj);
+      const auto first = old_partner_.begin() + old_start_[a], last = old_partner_.begin() + old_start_[a + 1];
+      const auto found = std::lower_bound(first, last, b);
+      if (found != last && *found == b) {
+        const Vec3& h = old_history_[static_cast<std::size_t>(found - old_partner_.begin())];
+        history_[m] = oi < oj ? h : -h;
+        touching_[m] = h == Vec3{} ? 0 : 1;
+      }
+    }
+  }
+  if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
+  reference_.assign(p.position.begin(), p.position.end());
+  build_gather(n);
+  ++rebuilds_;
+}
+
+void NeighbourList::build_gather(std::size_t n) {
+  gather_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      ++gather_start_[i + 1];
+      ++gather_start_[partner_[k] + 1];
+    }
+  for (std::size_t i = 0; i < n; ++i) gather_start_[i + 1] += gather_start_[i];
+  gather_entry_.resize(gather_start_[n]);
+  counts_.assign(gather_start_.begin(), gather_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      gather_entry_[counts_[i]++] = k << 1;
+      gather_entry_[counts_[partner_[k]]++] = (k << 1) | 1u;
+    }
+}
+
+Vec3 NeighbourList::history_of(std::uint32_t a, std::uint32_t b) const {
+  const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+  if (lo + 1 >= start_.size()) return {};
+  for (std::uint32_t k = start_[lo]; k < start_[lo + 1]; ++k)
+    if (partner_[k] == hi) return a < b ? history_[k] : -history_[k];
+  return {};
+}
+
+}  // namespace laden::dem

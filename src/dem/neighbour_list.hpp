@@ -1,0 +1,78 @@
+// Verlet neighbour list with a skin for DEM contacts, built on the shared
+// spatial::CellList. It holds each candidate pair once (half list, j > i) with
+// its contact history (tangential displacement) and per-pair force output, so
+// the force loop runs over pairs without races and a per-particle gather sums
+// the results in a fixed order: results are bit-identical for any thread count.
+//
+// Rebuilt when any sphere moved more than half the skin since the last build
+// (LAMMPS-style). A rebuild can also sort the spheres by cell for memory
+// locality; contact histories follow their pairs through the reordering.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "cell_list.hpp"
+#include "particle_store.hpp"
+
+namespace laden::dem {
+
+class NeighbourList {
+ public:
+  NeighbourList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
+
+  // Rebuilds the list from the current positions. With sort, the particle
+  // store is reordered by cell first; new_to_old()/old_to_new() then describe
+  // the permutation (identity otherwise). Throws InputError when a periodic
+  // axis is shorter than two cutoffs.
+  void rebuild(ParticleStore& particles, bool sort);
+
+  double skin() const { return skin_; }
+  std::size_t pair_count() const { return partner_.size(); }
+  std::size_t rebuild_count() const { return rebuilds_; }
+  std::span<const std::uint32_t> new_to_old() const { return new_to_old_; }
+  std::span<const std::uint32_t> old_to_new() const { return old_to_new_; }
+
+  // Half list in CSR form: pairs of i are [start[i], start[i+1]), partner j > i.
+  std::span<const std::uint32_t> start() const { return start_; }
+  std::span<const std::uint32_t> partner() const { return partner_; }
+  std::vector<Vec3>& history() { return history_; }
+  std::vector<Vec3>& pair_force() { return pair_force_; }
+  std::vector<Vec3>& pair_n_cross_ft() { return pair_n_cross_ft_; }
+  std::vector<std::uint8_t>& touching() { return touching_; }
+  const std::vector<Vec3>& history() const { return history_; }
+  const std::vector<std::uint8_t>& touching() const { return touching_; }
+  // Per-particle gather: entries (pair << 1 | second) of particle i are
+  // [gather_start[i], gather_start[i+1]); second = 1 when i is the partner j.
+  std::span<const std::uint32_t> gather_start() const { return gather_start_; }
+  std::span<const std::uint32_t> gather_entry() const { return gather_entry_; }
+  std::span<const Vec3> reference_position() const { return reference_; }
+
+  // Tangential history of the pair (a, b) by particle index, zero if absent.
+  Vec3 history_of(std::uint32_t a, std::uint32_t b) const;
+
+  template <class Visitor> void visit_state(Visitor&& v) {
+    v(start_); v(partner_); v(history_); v(pair_force_); v(pair_n_cross_ft_); v(touching_);
+    v(gather_start_); v(gather_entry_); v(reference_); v(rebuilds_);
+  }
+
+ private:
+  void build_gather(std::size_t n);
+
+  Domain domain_;
+  double skin_;
+  std::optional<CellList> cells_;
+  double cell_cutoff_ = 0.0;
+  std::size_t rebuilds_ = 0;
+  std::vector<std::uint32_t> start_, partner_;
+  std::vector<Vec3> history_, pair_force_, pair_n_cross_ft_;
+  std::vector<std::uint8_t> touching_;
+  std::vector<std::uint32_t> gather_start_, gather_entry_;
+  std::vector<Vec3> reference_;
+  // Work arrays kept between rebuilds.
+  std::vector<std::uint32_t> new_to_old_, old_to_new_, old_start_, old_partner_, counts_;
+  std::vector<Vec3> old_history_;
+};
+
+}  // namespace laden::dem

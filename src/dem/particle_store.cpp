@@ -1,0 +1,63 @@
+#include "particle_store.hpp"
+
+#include <stdexcept>
+
+namespace laden::dem {
+
+std::size_t ParticleStore::add(const SphereSpec& s) {
+  if (owned_ != size()) throw std::logic_error("ParticleStore::add after halo copies were appended");
+  if (!(s.radius > 0.0) || !(s.density > 0.0))
+    throw std::invalid_argument("ParticleStore::add: radius and density must be positive");
+  const double v = sphere_volume(s.radius);
+  const double m = s.density * v;
+  position.push_back(s.position);
+  velocity.push_back(s.fixed ? Vec3{} : s.velocity);
+  angular_velocity.push_back(s.fixed ? Vec3{} : s.angular_velocity);
+  force.push_back({});
+  torque.push_back({});
+  external_force.push_back({});
+  radius.push_back(s.radius);
+  density.push_back(s.density);
+  volume.push_back(v);
+  mass.push_back(m);
+  moment_of_inertia.push_back(0.4 * m * s.radius * s.radius);
+  contact_inverse_mass.push_back(s.fixed ? 0.0 : 1.0 / m);
+  id.push_back(next_id_++);
+  fixed.push_back(s.fixed ? 1 : 0);
+  clump.push_back(s.clump);
+  owned_ = size();
+  return owned_ - 1;
+}
+
+namespace {
+
+template <class T, class Scratch>
+void apply(std::vector<T>& field, std::span<const std::uint32_t> new_to_old, Scratch& scratch) {
+  scratch.resize(new_to_old.size());
+  for (std::size_t i = 0; i < new_to_old.size(); ++i) scratch[i] = field[new_to_old[i]];
+  std::copy(scratch.begin(), scratch.end(), field.begin());
+}
+
+}  // namespace
+
+void ParticleStore::permute(std::span<const std::uint32_t> new_to_old) {
+  if (new_to_old.size() != owned_) throw std::logic_error("ParticleStore::permute: size differs from owned()");
+  for (auto* f : {&position, &velocity, &angular_velocity, &force, &torque, &external_force})
+    apply(*f, new_to_old, scratch_vec3_);
+  for (auto* f : {&radius, &density, &volume, &mass, &moment_of_inertia, &contact_inverse_mass})
+    apply(*f, new_to_old, scratch_real_);
+  std::vector<std::int64_t> ids;
+  apply(id, new_to_old, ids);
+  std::vector<std::uint8_t> flags;
+  apply(fixed, new_to_old, flags);
+  std::vector<std::int32_t> clumps;
+  apply(clump, new_to_old, clumps);
+}
+
+std::size_t ParticleStore::index_of(std::int64_t sphere_id) const {
+  for (std::size_t i = 0; i < id.size(); ++i)
+    if (id[i] == sphere_id) return i;
+  return id.size();
+}
+
+}  // namespace laden::dem
