@@ -1,0 +1,91 @@
+#include "boundary_conditions.hpp"
+
+namespace laden::fvm {
+
+namespace {
+
+// Calls f(line_base) for every padded line along `axis` (other axes over
+// their whole padded range); positions along the line are base + i * stride.
+template <class F>
+void for_each_line(const Grid& grid, int axis, F&& f) {
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const int g = Grid::ghost;
+  for (int jc = -g; jc < grid.n(c) + g; ++jc)
+    for (int jb = -g; jb < grid.n(b) + g; ++jb) {
+      int idx[3];
+      idx[axis] = 0;
+      idx[b] = jb;
+      idx[c] = jc;
+      f(grid.at(idx[0], idx[1], idx[2]));
+    }
+}
+
+}  // namespace
+
+void fill_scalar_ghosts(const Grid& grid, std::vector<double>& v, ScalarGhost kind) {
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid.n(a);
+    const auto s = static_cast<std::ptrdiff_t>(grid.stride(a));
+    const bool periodic = grid.periodic(a);
+    const BoundaryFace& lo = grid.face(a, 0);
+    const BoundaryFace& hi = grid.face(a, 1);
+    for_each_line(grid, a, [&](std::size_t base) {
+      double* line = v.data() + base;  // line[i * s] is cell i along a
+      for (int g = 1; g <= Grid::ghost; ++g) {
+        if (periodic) {
+          line[-g * s] = line[(n - g) * s];
+          line[(n - 1 + g) * s] = line[(g - 1) * s];
+          continue;
+        }
+        auto ghost = [&](const BoundaryFace& face, double inner) {
+          if (face.kind == FaceKind::open && kind == ScalarGhost::pressure) return 2.0 * face.pressure - inner;
+          if (face.kind == FaceKind::open && kind == ScalarGhost::increment) return -inner;
+          return inner;
+        };
+        line[-g * s] = ghost(lo, line[(g - 1) * s]);
+        line[(n - 1 + g) * s] = ghost(hi, line[(n - g) * s]);
+      }
+    });
+  }
+}
+
+void fill_velocity_ghosts(const Grid& grid, std::array<std::vector<double>, 3>& velocity) {
+  for (int a = 0; a < 3; ++a) {        // component
+    std::vector<double>& u = velocity[a];
+    for (int b = 0; b < 3; ++b) {      // axis whose ghosts are filled
+      const int n = grid.n(b);
+      const auto s = static_cast<std::ptrdiff_t>(grid.stride(b));
+      const BoundaryFace& lo = grid.face(b, 0);
+      const BoundaryFace& hi = grid.face(b, 1);
+      for_each_line(grid, b, [&](std::size_t base) {
+        double* line = u.data() + base;
+        if (grid.periodic(b)) {
+          // Cells (or faces, when b == a) 0..n-1 are the unknowns.
+          for (int g = 1; g <= Grid::ghost; ++g) {
+            line[-g * s] = line[(n - g) * s];
+            line[(n - 1 + g) * s] = line[(g - 1) * s];
+          }
+          return;
+        }
+        if (b == a) {
+          // Faces 0..n are real; ghost faces are -2, -1 and n+1.
+          if (lo.kind != FaceKind::open) line[0] = 0.0;
+          if (hi.kind != FaceKind::open) line[n * s] = 0.0;
+          const bool lo_open = lo.kind == FaceKind::open, hi_open = hi.kind == FaceKind::open;
+          line[-1 * s] = lo_open ? line[0] : -line[1 * s];
+          line[-2 * s] = lo_open ? line[0] : -line[2 * s];
+          line[(n + 1) * s] = hi_open ? line[n * s] : -line[(n - 1) * s];
+          return;
+        }
+        // Tangential component: cells 0..n-1 along b, the wall on the face.
+        for (int g = 1; g <= Grid::ghost; ++g) {
+          const double in_lo = line[(g - 1) * s], in_hi = line[(n - g) * s];
+          line[-g * s] = lo.kind == FaceKind::no_slip ? 2.0 * lo.wall_velocity[a] - in_lo : in_lo;
+          line[(n - 1 + g) * s] = hi.kind == FaceKind::no_slip ? 2.0 * hi.wall_velocity[a] - in_hi : in_hi;
+        }
+      });
+    }
+  }
+}
+
+}  // namespace laden::fvm
