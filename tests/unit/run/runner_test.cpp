@@ -1,0 +1,134 @@
+// The run loop, driven by a small oscillator simulation: exact restart,
+// schedules, and the failure path that keeps the last good checkpoint.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cstring>
+#include <fstream>
+
+#include "case_keys.hpp"
+#include "errors.hpp"
+#include "runner.hpp"
+
+namespace laden::run {
+namespace {
+
+class Oscillator : public Simulation {
+ public:
+  Oscillator(double end_time, double fail_at) : end_(end_time), fail_at_(fail_at) {}
+  double time() const override { return steps_ * dt_; }
+  double end_time() const override { return end_; }
+  std::uint64_t step_count() const override { return steps_; }
+  void advance() override {
+    if (time() >= fail_at_) throw NumericalError("oscillator position is NaN");
+    v_ -= x_ * dt_;  // symplectic Euler of x'' = -x
+    x_ += v_ * dt_;
+    ++steps_;
+  }
+  std::vector<std::string> series_columns() const override { return {"x", "v"}; }
+  std::vector<double> series_values() const override { return {x_, v_}; }
+  std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
+    const std::string name = "vtk/x_" + std::to_string(frame) + ".txt";
+    std::ofstream(out.file(name)) << x_;
+    return {{"oscillator", name}};
+  }
+  void save(io::CheckpointWriter& w) const override {
+    w.tag("oscillator");
+    w.value(x_);
+    w.value(v_);
+    w.value(steps_);
+  }
+  void load(io::CheckpointReader& r) override {
+    r.tag("oscillator");
+    x_ = r.value<double>();
+    v_ = r.value<double>();
+    steps_ = r.value<std::uint64_t>();
+  }
+  void finish(io::OutputDir&, nlohmann::json& results) override { results["x"] = x_; }
+  double x_ = 1.0, v_ = 0.0;
+
+ private:
+  double dt_ = 1e-3, end_, fail_at_;
+  std::uint64_t steps_ = 0;
+};
+
+Config case_config(double end_time) {
+  Schema schema;
+  declare_case_keys(schema);
+  return Config::parse("[case]\nend_time = " + std::to_string(end_time) + "\ncheckpoint_interval = 0.25\n",
+                       "case.toml", {}, schema);
+}
+
+std::filesystem::path fresh(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("laden_runner_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+RunOptions quiet_options() {
+  RunOptions o;
+  o.case_name = "osc";
+  o.quiet = true;
+  return o;
+}
+
+TEST(Runner, RestartContinuesBitForBit) {
+  const auto config_long = case_config(2.0), config_half = case_config(1.0);
+  Oscillator straight(2.0, 1e9);
+  io::OutputDir out_a(fresh("a"));
+  ASSERT_EQ(run_to_end(straight, config_long, out_a, quiet_options()), exit_code::ok);
+
+  Oscillator first(1.0, 1e9);
+  io::OutputDir out_b(fresh("b"));
+  ASSERT_EQ(run_to_end(first, config_half, out_b, quiet_options()), exit_code::ok);
+  Oscillator second(2.0, 1e9);
+  io::OutputDir out_c(fresh("c"));
+  auto options = quiet_options();
+  options.restart = out_b.root() / "checkpoint.bin";
+  ASSERT_EQ(run_to_end(second, config_long, out_c, options), exit_code::ok);
+
+  EXPECT_EQ(second.step_count(), straight.step_count());
+  EXPECT_EQ(std::memcmp(&second.x_, &straight.x_, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&second.v_, &straight.v_, sizeof(double)), 0);
+}
+
+TEST(Runner, FailureKeepsLastGoodCheckpointAndReportsIt) {
+  Oscillator sim(2.0, 0.6);
+  io::OutputDir out(fresh("fail"));
+  EXPECT_EQ(run_to_end(sim, case_config(2.0), out, quiet_options()), exit_code::numerical_failure);
+  ASSERT_TRUE(std::filesystem::exists(out.root() / "checkpoint.bin"));
+  // The checkpoint is the last one before the failure (t = 0.5) and resumes.
+  Oscillator resumed(2.0, 1e9);
+  io::OutputDir out_resumed(fresh("resumed"));
+  auto options = quiet_options();
+  options.restart = out.root() / "checkpoint.bin";
+  ASSERT_EQ(run_to_end(resumed, case_config(2.0), out_resumed, options), exit_code::ok);
+  const auto resumed_summary = nlohmann::json::parse(std::ifstream(out_resumed.root() / "summary.json"));
+  EXPECT_EQ(resumed_summary["status"], "completed");
+  std::ifstream summary(out.root() / "summary.json");
+  const auto json = nlohmann::json::parse(summary);
+  EXPECT_EQ(json["status"], "failed");
+  EXPECT_NE(json["error"].get<std::string>().find("NaN"), std::string::npos);
+  EXPECT_TRUE(json["results"].empty());  // no results from a failed run
+}
+
+TEST(Runner, WritesSeriesFramesAndSummary) {
+  Oscillator sim(1.0, 1e9);
+  io::OutputDir out(fresh("files"));
+  ASSERT_EQ(run_to_end(sim, case_config(1.0), out, quiet_options()), exit_code::ok);
+  std::ifstream series(out.root() / "series.csv");
+  std::string header;
+  std::getline(series, header);
+  EXPECT_EQ(header, "t,x,v");
+  int rows = 0;
+  for (std::string line; std::getline(series, line);) ++rows;
+  EXPECT_EQ(rows, 501);  // t = 0 plus end_time/500 intervals
+  EXPECT_TRUE(std::filesystem::exists(out.root() / "oscillator.pvd"));
+  const auto json = nlohmann::json::parse(std::ifstream(out.root() / "summary.json"));
+  EXPECT_EQ(json["status"], "completed");
+  EXPECT_DOUBLE_EQ(json["parameters"]["case.end_time"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(json["results"]["x"].get<double>(), sim.x_);
+}
+
+}  // namespace
+}  // namespace laden::run
