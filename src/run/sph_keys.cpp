@@ -1,0 +1,64 @@
+// The sph.* keys of a case file.
+#include "kernel.hpp"
+#include "sph_analysis.hpp"
+#include "sph_simulation.hpp"
+
+namespace laden::run {
+
+void declare_sph_keys(Schema& schema) {
+  // Required for fluid.method = "sph" (checked when the method is built, so a
+  // case of another method need not give them).
+  schema.real("sph.spacing", "initial particle spacing dx, m; also the ghost lattice spacing").positive().optional();
+  schema.real("sph.smoothing_length", "smoothing length h, m (the paper: 1.2 dx to 1.5 dx)").positive().optional();
+  schema.real("sph.sound_speed", "numerical speed of sound c of eq:state, m/s (about 10 u_max)").positive().optional();
+
+  schema.string("sph.kernel", "cubic_spline", "smoothing kernel").one_of(sph::kernel_names());
+  schema.real("sph.background_pressure", 0.0, "background pressure B of eq:state, Pa; 0 for a free surface")
+      .non_negative();
+  schema.real("sph.eos_gamma", 7.0, "exponent gamma of the Tait equation of state (eq:state)").positive();
+  schema.real("sph.viscosity_delta", 0.1, "delta / h in the Morris viscous term of eq:momentum-SPH").positive();
+
+  schema.real("sph.dt.cfl", 0.25, "CFL coefficient: dt <= C h / (c + max|u|)").positive();
+  schema.real("sph.dt.viscous", 0.125, "viscous coefficient: dt <= C h^2 / nu").positive();
+  schema.real("sph.dt.force", 0.25, "force coefficient: dt <= C sqrt(h / max|a|)").positive();
+  schema.real("sph.dt.max", 0.0, "upper bound of the time step, s; 0: none").non_negative();
+  schema.real("sph.neighbour_skin", 0.2, "Verlet skin of the pair list, in units of h").positive();
+  schema.real("sph.wall.min_distance", 0.25,
+              "floor of the wall distance d_a in the ghost velocity factor 1 + d_k/d_a, in units of dx")
+      .positive();
+
+  schema.table_array("sph.fill", "boxes filled with fluid particles; none: the whole container");
+  schema.vec3("sph.fill[].lo", "lower corner of the box, m");
+  schema.vec3("sph.fill[].hi", "upper corner of the box, m");
+  schema.real("sph.fill[].spacing", 0.0,
+              "local spacing s, m; the superficial density is rho0 (dx/s)^D; 0: sph.spacing")
+      .non_negative();
+  schema.string("sph.initial_pressure", "uniform",
+                "uniform: rho = rho0 everywhere; hydrostatic: rho from rho0 g depth below the highest fill box")
+      .one_of({"uniform", "hydrostatic"});
+  schema.real("sph.obstacle_clearance", 0.5,
+              "no particle is generated closer than this to a cylinder, in units of dx")
+      .non_negative();
+
+  schema.table_array("sph.cylinders", "solid cylinders (fluid outside), ghost walls on the tangent plane");
+  schema.vec3("sph.cylinders[].center", "a point on the axis, m");
+  schema.real("sph.cylinders[].radius", "radius, m").positive();
+  schema.vec3("sph.cylinders[].axis", Vec3{0.0, 0.0, 1.0}, "axis direction (2D: z)");
+  schema.string("sph.cylinders[].fluid", "no-slip", "fluid condition on the surface").one_of({"no-slip", "free-slip"});
+  schema.vec3("sph.cylinders[].velocity", Vec3{}, "surface velocity u_bc, m/s");
+
+  schema.real("sph.settling.duration", 0.0,
+              "length of an initial settling phase with damped velocities, s (counted in case time)")
+      .non_negative();
+  schema.real("sph.settling.damping_rate", 100.0, "velocity damping rate during settling, 1/s: u *= 1/(1 + rate dt)")
+      .non_negative();
+
+  schema.real("sph.guard.max_density_deviation", 0.3,
+              "stop when |rho_bar/(eps rho0) - 1| exceeds this (exit code 3)")
+      .positive();
+  schema.real("sph.guard.max_speed_ratio", 1.0, "stop when a speed exceeds this times the sound speed").positive();
+
+  declare_sph_analysis_keys(schema);
+}
+
+}  // namespace laden::run

@@ -1,0 +1,122 @@
+#include "sph_setup.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "errors.hpp"
+#include "lattice.hpp"
+
+namespace laden::run {
+
+namespace {
+
+double required(const Config& config, const std::string& key, const std::string& expected) {
+  if (!config.has(key)) config.fail(key, expected + " (required for fluid.method = \"sph\")");
+  return config.real(key);
+}
+
+sph::SlipCondition slip_condition(const std::string& name) {
+  return name == "free-slip" ? sph::SlipCondition::free_slip : sph::SlipCondition::no_slip;
+}
+
+std::vector<sph::WallSurface> walls_of(const Config& config, const Domain& domain) {
+  auto walls = sph::walls_from_domain(domain);
+  int index = 0;
+  for (const auto& c : config.tables("sph.cylinders")) {
+    if (norm(c.vec3("axis")) == 0.0) c.fail("axis", "a non-zero direction");
+    if (domain.dimension == 2 && (c.vec3("axis").x != 0.0 || c.vec3("axis").y != 0.0))
+      c.fail("axis", "[0, 0, 1] in a 2D case");
+    walls.push_back(sph::make_cylinder(fmt::format("cylinder{}", index++), c.vec3("center"), c.vec3("axis"),
+                                       c.real("radius"), slip_condition(c.string("fluid")), c.vec3("velocity")));
+  }
+  return walls;
+}
+
+// Unit vector "up" (against gravity) and the highest fluid point along it.
+double fluid_top(const std::vector<sph::FillBox>& boxes, const Vec3& up, int dimension) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& b : boxes) {
+    double level = 0.0;
+    for (int a = 0; a < dimension; ++a) level += up[a] * (up[a] > 0 ? b.hi[a] : b.lo[a]);
+    top = std::max(top, level);
+  }
+  return top;
+}
+
+}  // namespace
+
+SphCase sph_case_from_config(const Config& config, const Domain& domain) {
+  SphCase c;
+  const int dim = domain.dimension;
+  c.spacing = required(config, "sph.spacing", "a particle spacing > 0, m");
+  c.smoothing_length = required(config, "sph.smoothing_length", "a smoothing length > 0, m");
+  const double sound_speed = required(config, "sph.sound_speed", "a speed of sound > 0, m/s");
+  c.kernel = sph::make_kernel(config.string("sph.kernel"), c.smoothing_length, dim);
+  c.reference_density = config.real("fluid.density");
+  c.dynamic_viscosity = config.real("fluid.viscosity");
+  c.gravity = config.vec3("fluid.gravity");
+  if (dim == 2) c.gravity.z = 0.0;  // a 2D case lives in the x-y plane
+
+  auto& p = c.parameters;
+  p.rates.eos.reference_density = c.reference_density;
+  p.rates.eos.sound_speed = sound_speed;
+  p.rates.eos.gamma = config.real("sph.eos_gamma");
+  p.rates.eos.background_pressure = config.real("sph.background_pressure");
+  p.rates.kinematic_viscosity = c.dynamic_viscosity / c.reference_density;
+  p.rates.delta_ratio = config.real("sph.viscosity_delta");
+  p.rates.gravity = c.gravity;
+  p.rates.wall_min_distance = config.real("sph.wall.min_distance") * c.spacing;
+  p.spacing = c.spacing;
+  p.neighbour_skin = config.real("sph.neighbour_skin") * c.smoothing_length;
+  p.time_step.cfl = config.real("sph.dt.cfl");
+  p.time_step.viscous = config.real("sph.dt.viscous");
+  p.time_step.force = config.real("sph.dt.force");
+  if (config.real("sph.dt.max") > 0.0) p.time_step.maximum = config.real("sph.dt.max");
+  p.limits.max_density_deviation = config.real("sph.guard.max_density_deviation");
+  p.limits.max_speed_ratio = config.real("sph.guard.max_speed_ratio");
+
+  c.walls = walls_of(config, domain);
+
+  std::vector<sph::FillBox> boxes;
+  for (const auto& f : config.tables("sph.fill")) {
+    const double s = f.real("spacing") > 0.0 ? f.real("spacing") : c.spacing;
+    sph::FillBox box{f.vec3("lo"), f.vec3("hi"), s};
+    for (int a = 0; a < dim; ++a)
+      if (!(box.hi[a] > box.lo[a])) f.fail("hi", "every component above lo");
+    boxes.push_back(box);
+  }
+  if (boxes.empty()) boxes.push_back({domain.lo, domain.hi, c.spacing});
+
+  const double clearance = config.real("sph.obstacle_clearance") * c.spacing;
+  const auto keep = [&](const Vec3& x) {
+    if (!domain.inside(x)) return false;
+    for (const auto& w : c.walls) {
+      const double d = w.tangent_plane(x, domain).distance;
+      if (d <= 0.0) return false;
+      if (w.shape == sph::WallSurface::Shape::cylinder && d < clearance) return false;
+    }
+    return true;
+  };
+  const auto points = sph::fill_lattice(boxes, dim, keep);
+  if (points.empty()) config.fail("sph.fill", "boxes that hold at least one fluid particle");
+
+  const bool hydrostatic = config.string("sph.initial_pressure") == "hydrostatic";
+  const double g = norm(c.gravity);
+  const Vec3 up = g > 0.0 ? -1.0 * c.gravity / g : Vec3{};
+  const double top = fluid_top(boxes, up, dim);
+  for (const auto& pt : points) {
+    // Superficial density of a box of spacing s: rho0 (dx/s)^D (lattice.hpp).
+    double rho = c.reference_density * std::pow(c.spacing / pt.spacing, dim);
+    if (hydrostatic && g > 0.0) {
+      const double depth = std::max(0.0, top - dot(up, pt.position));
+      rho *= p.rates.eos.density_at(p.rates.eos.background_pressure + c.reference_density * g * depth) /
+             c.reference_density;
+    }
+    c.particles.add(pt.position, Vec3{}, rho, rho * pt.cell_volume);
+  }
+  return c;
+}
+
+}  // namespace laden::run

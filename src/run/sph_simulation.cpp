@@ -1,0 +1,155 @@
+#include "sph_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "errors.hpp"
+#include "sph_analysis.hpp"
+#include "sph_checkpoint.hpp"
+#include "sph_setup.hpp"
+#include "vtk_writer.hpp"
+
+namespace laden::run {
+
+namespace {
+
+class SphSimulation final : public Simulation {
+ public:
+  SphSimulation(const Config& config, const Domain& domain)
+      : domain_(domain),
+        case_(sph_case_from_config(config, domain)),
+        solver_(case_.parameters, case_.kernel, domain, case_.walls, case_.particles),
+        end_time_(config.real("case.end_time")),
+        settling_duration_(config.real("sph.settling.duration")),
+        damping_rate_(config.real("sph.settling.damping_rate")) {
+    case_.particles = sph::FluidParticles{};  // the solver owns them now
+    analysis_ = make_sph_analysis(config, SphAnalysisContext{domain_, case_, end_time_});
+    if (analysis_) stops_ = analysis_->stop_times();
+    if (settling_duration_ > 0.0) stops_.push_back(settling_duration_);
+    std::sort(stops_.begin(), stops_.end());
+    solver_.initialize();
+    solver_.check(0.0);
+    volume_ = 1.0;
+    for (int a = 0; a < domain.dimension; ++a) volume_ *= domain.length()[a];
+  }
+
+  double time() const override { return time_; }
+  double end_time() const override { return end_time_; }
+  std::uint64_t step_count() const override { return steps_; }
+
+  void advance() override {
+    const double stable = solver_.stable_time_step();
+    // Land exactly on analysis times, the end of settling and the end time;
+    // a step that would stop just short of one is stretched onto it.
+    double target = time_ + stable;
+    for (double stop : stops_)
+      if (stop > time_ && target >= stop - 1e-3 * stable) {
+        target = stop;
+        break;
+      }
+    if (target >= end_time_ - 1e-3 * stable) target = end_time_;
+    const double dt = target - time_;
+    const bool settling = time_ < settling_duration_;
+    solver_.advance(dt);
+    time_ = target;
+    ++steps_;
+    last_dt_ = dt;
+    if (settling && damping_rate_ > 0.0) solver_.scale_velocities(1.0 / (1.0 + damping_rate_ * dt));
+    solver_.check(time_);
+  }
+
+  std::vector<std::string> series_columns() const override {
+    return {"dt", "kinetic_energy", "max_speed", "max_density_deviation", "mean_velocity_x", "mean_velocity_y",
+            "mean_velocity_z"};
+  }
+
+  std::vector<double> series_values() const override {
+    const auto& p = solver_.particles();
+    const double rho0 = case_.reference_density;
+    double energy = 0.0, max_speed = 0.0, max_dev = 0.0;
+    Vec3 momentum_volume;
+    for (std::size_t a = 0; a < p.owned(); ++a) {
+      const double speed2 = norm2(p.velocity[a]);
+      energy += 0.5 * p.mass[a] * speed2;
+      max_speed = std::max(max_speed, std::sqrt(speed2));
+      max_dev = std::max(max_dev, std::abs(p.density[a] / (p.fluid_fraction[a] * rho0) - 1.0));
+      momentum_volume += p.volume(a) * p.velocity[a];
+    }
+    const Vec3 mean = momentum_volume / volume_;  // superficial, over the container
+    return {last_dt_, energy, max_speed, max_dev, mean.x, mean.y, mean.z};
+  }
+
+  std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
+    const auto& p = solver_.particles();
+    const std::size_t n = p.owned();
+    std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
+    std::vector<io::ScalarField> scalars{{"density", {}}, {"pressure", {}}, {"eps", {}}, {"id", {}}};
+    for (std::size_t a = 0; a < n; ++a) {
+      scalars[0].values.push_back(p.density[a]);
+      scalars[1].values.push_back(p.pressure[a]);
+      scalars[2].values.push_back(p.fluid_fraction[a]);
+      scalars[3].values.push_back(static_cast<double>(p.id[a]));
+    }
+    std::vector<io::VectorField> vectors{{"velocity", {p.velocity.begin(), p.velocity.begin() + n}}};
+    const std::string file = fmt::format("vtk/fluid_{:06d}.vtp", frame);
+    io::write_vtp(out.file(file), points, scalars, vectors);
+    return {{"fluid", file}};
+  }
+
+  void observe(io::OutputDir& out) override {
+    if (analysis_) analysis_->observe(solver_, time_, out);
+  }
+
+  void save(io::CheckpointWriter& out) const override {
+    out.tag("sph");
+    out.value(time_);
+    out.value(steps_);
+    out.value(last_dt_);
+    save_fluid_state(out, solver_);
+    out.tag("sph-analysis");
+    if (analysis_) analysis_->save(out);
+    out.tag("end");
+  }
+
+  void load(io::CheckpointReader& in) override {
+    in.tag("sph");
+    time_ = in.value<double>();
+    steps_ = in.value<std::uint64_t>();
+    last_dt_ = in.value<double>();
+    load_fluid_state(in, solver_);
+    in.tag("sph-analysis");
+    if (analysis_) analysis_->load(in);
+  }
+
+  void finish(io::OutputDir& out, nlohmann::json& results) override {
+    const auto& p = solver_.particles();
+    results["fluid_particles"] = p.owned();
+    results["kernel"] = sph::kernel_name(case_.kernel);
+    results["neighbour_list_builds"] = solver_.neighbour_builds();
+    if (analysis_) analysis_->finish(solver_, time_, out, results);
+  }
+
+ private:
+  Domain domain_;
+  SphCase case_;
+  sph::WcsphSolver solver_;
+  double end_time_;
+  double settling_duration_;
+  double damping_rate_;
+  std::unique_ptr<SphAnalysis> analysis_;
+  std::vector<double> stops_;
+  double time_ = 0.0;
+  double last_dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double volume_ = 1.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulation> make_sph_simulation(const Config& config, const Domain& domain, io::OutputDir&) {
+  return std::make_unique<SphSimulation>(config, domain);
+}
+
+}  // namespace laden::run

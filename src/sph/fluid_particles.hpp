@@ -1,0 +1,49 @@
+// The fluid particles, structure of arrays. Index range [0, owned()) holds the
+// particles this process integrates; [owned(), size()) is reserved for halo
+// copies (a later domain decomposition), so the loops need not change.
+// density is the superficial density rho_bar (eq:continuity-SPH); the fluid
+// fraction eps and the external force per particle (f_a^int of
+// eq:momentum-SPH) are set by a coupling; alone, eps = 1 and the force is 0.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "vec3.hpp"
+
+namespace laden::sph {
+
+struct FluidParticles {
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<double> density;         // superficial density rho_bar, kg/m^3 (2D: per unit depth)
+  std::vector<double> mass;            // kg
+  std::vector<double> fluid_fraction;  // eps
+  std::vector<Vec3> external_force;    // f_a^int, N, added to the momentum equation
+  std::vector<std::uint64_t> id;       // stable identity across reordering
+  // State of the integrator: rates at the last evaluation.
+  std::vector<Vec3> acceleration;
+  std::vector<double> density_rate;
+  // Derived each evaluation from the equation of state.
+  std::vector<double> pressure;
+
+  std::size_t size() const { return position.size(); }
+  std::size_t owned() const { return owned_count; }
+  std::size_t owned_count = 0;
+
+  void add(const Vec3& x, const Vec3& v, double rho, double m) {
+    position.push_back(x);
+    velocity.push_back(v);
+    density.push_back(rho);
+    mass.push_back(m);
+    fluid_fraction.push_back(1.0);
+    external_force.push_back(Vec3{});
+    id.push_back(position.size() - 1);
+    acceleration.push_back(Vec3{});
+    density_rate.push_back(0.0);
+    pressure.push_back(0.0);
+    owned_count = position.size();
+  }
+  double volume(std::size_t a) const { return mass[a] / density[a]; }
+};
+
+}  // namespace laden::sph

@@ -1,0 +1,90 @@
+// Smoothing kernels W(r, h) with compact support, chosen by name from a
+// registry. Each kernel is a small value type whose evaluation inlines into the
+// pair loops; the loops are instantiated once per kernel through std::visit.
+//   cubic_spline    Monaghan & Lattanzio 1985, the paper's eq:KernelSpline, support 2h
+//   quintic_spline  Morris, Fox & Zhu 1997 (J. Comput. Phys. 136), support 3h
+//   wendland_c2     Wendland 1995, Dehnen & Aly 2012 normalisation, support 2h
+// F(r) = (dW/dr) / r is what the pair terms need: grad_a W_ab = F(r_ab) r_ab.
+#pragma once
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace laden::sph {
+
+struct CubicSpline {
+  double h = 1.0, alpha = 0.0;  // alpha_D of eq:KernelSpline
+  CubicSpline(double h_, int dimension);
+  static constexpr double support_factor = 2.0;
+  double support() const { return support_factor * h; }
+  double value(double r) const {
+    const double q = r / h;
+    if (q < 1.0) return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) { const double s = 2.0 - q; return alpha * 0.25 * s * s * s; }
+    return 0.0;
+  }
+  double gradient_over_r(double r) const {
+    const double q = r / h;
+    const double c = alpha / (h * h);
+    if (q < 1.0) return c * (-3.0 + 2.25 * q);
+    if (q < 2.0) { const double s = 2.0 - q; return -c * 0.75 * s * s / q; }
+    return 0.0;
+  }
+};
+
+struct QuinticSpline {
+  double h = 1.0, alpha = 0.0;
+  QuinticSpline(double h_, int dimension);
+  static constexpr double support_factor = 3.0;
+  double support() const { return support_factor * h; }
+  double value(double r) const {
+    const double q = r / h;
+    if (q >= 3.0) return 0.0;
+    const double a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    double w = a * a * a * a * a;
+    if (q < 2.0) w -= 6.0 * b * b * b * b * b;
+    if (q < 1.0) w += 15.0 * c * c * c * c * c;
+    return alpha * w;
+  }
+  double gradient_over_r(double r) const {
+    const double q = r / h;
+    const double k = -5.0 * alpha / (h * h);
+    if (q < 1.0) return k * (24.0 - 24.0 * q * q + 10.0 * q * q * q);  // expanded: finite at q = 0
+    if (q >= 3.0) return 0.0;
+    const double a = 3.0 - q, b = 2.0 - q;
+    double g = a * a * a * a;
+    if (q < 2.0) g -= 6.0 * b * b * b * b;
+    return k * g / q;
+  }
+};
+
+struct WendlandC2 {
+  double h = 1.0, alpha = 0.0;
+  WendlandC2(double h_, int dimension);
+  static constexpr double support_factor = 2.0;
+  double support() const { return support_factor * h; }
+  double value(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return alpha * s * s * s * s * (2.0 * q + 1.0);
+  }
+  double gradient_over_r(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return -5.0 * alpha / (h * h) * s * s * s;
+  }
+};
+
+using Kernel = std::variant<CubicSpline, QuinticSpline, WendlandC2>;
+
+// Registry: the kernel names in the order they are listed in messages.
+const std::vector<std::string>& kernel_names();
+// Throws InputError naming the valid kernels for an unknown name; dimension 2 or 3.
+Kernel make_kernel(const std::string& name, double smoothing_length, int dimension);
+std::string kernel_name(const Kernel& kernel);
+double kernel_support(const Kernel& kernel);
+double kernel_smoothing_length(const Kernel& kernel);
+
+}  // namespace laden::sph

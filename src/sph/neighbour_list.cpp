@@ -1,0 +1,69 @@
+#include "neighbour_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "cell_list.hpp"
+
+namespace laden::sph {
+
+NeighbourList::NeighbourList(const Domain& domain, double support, double skin)
+    : domain_(domain), support_(support), skin_(skin) {}
+
+void NeighbourList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls) {
+  const std::size_t n = positions.size();
+  reference_.assign(positions.begin(), positions.end());
+  CellList cells(domain_, reach());
+  cells.build(reference_);
+
+  // Each thread gathers the partners of a contiguous block of particles; the
+  // blocks are then concatenated in order, so the list does not depend on the
+  // number of threads.
+  const double reach2 = reach() * reach();
+  std::vector<std::uint32_t> count(n, 0);
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> block_partners(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    auto& local = block_partners[t];
+    local.reserve((hi - lo) * 64);
+    std::vector<std::uint32_t> found;
+    for (std::size_t a = lo; a < hi; ++a) {
+      found.clear();
+      cells.for_each_near(reference_[a], reach(), [&](std::uint32_t b, const Vec3&, double r2) {
+        if (b > a && r2 < reach2) found.push_back(b);
+      });
+      std::sort(found.begin(), found.end());
+      count[a] = static_cast<std::uint32_t>(found.size());
+      local.insert(local.end(), found.begin(), found.end());
+    }
+  }
+  start_.assign(n + 1, 0);
+  for (std::size_t a = 0; a < n; ++a) start_[a + 1] = start_[a] + count[a];
+  partner_.clear();
+  partner_.reserve(start_[n]);
+  for (int t = 0; t < threads; ++t) partner_.insert(partner_.end(), block_partners[t].begin(), block_partners[t].end());
+
+  contacts_.clear();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      if (walls[w].tangent_plane(reference_[a], domain_).distance < reach())
+        contacts_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(w)});
+}
+
+bool NeighbourList::needs_rebuild(std::span<const Vec3> positions) const {
+  if (positions.size() != reference_.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  const std::size_t n = positions.size();
+  int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static)
+  for (std::size_t a = 0; a < n; ++a)
+    if (norm2(domain_.minimum_image(positions[a] - reference_[a])) > limit2) moved = 1;
+  return moved != 0;
+}
+
+}  // namespace laden::sph

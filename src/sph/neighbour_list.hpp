@@ -1,0 +1,52 @@
+// Verlet pair list for the fluid: every pair (a, b) with a < b closer than
+// the kernel support plus a skin, stored once (a half list in CSR form) and
+// built with the shared CellList. It is rebuilt when some particle has moved
+// more than half the skin since the last build, so between rebuilds the list
+// still holds every pair inside the support. The wall contacts (particle,
+// surface) within the same reach are built alongside.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "domain.hpp"
+#include "wall_surface.hpp"
+
+namespace laden::sph {
+
+struct WallContact {
+  std::uint32_t particle;
+  std::uint32_t wall;
+};
+
+class NeighbourList {
+ public:
+  NeighbourList(const Domain& domain, double support, double skin);
+
+  // Builds pairs and wall contacts for these positions and remembers them.
+  void build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls);
+  // True when a particle moved more than half the skin since the last build.
+  bool needs_rebuild(std::span<const Vec3> positions) const;
+
+  std::span<const std::uint32_t> partners(std::size_t a) const {
+    return {partner_.data() + start_[a], partner_.data() + start_[a + 1]};
+  }
+  const std::vector<std::uint32_t>& starts() const { return start_; }
+  const std::vector<std::uint32_t>& partner_indices() const { return partner_; }
+  // Sorted by particle, then by wall index.
+  const std::vector<WallContact>& wall_contacts() const { return contacts_; }
+  const std::vector<Vec3>& reference_positions() const { return reference_; }
+  std::size_t pair_count() const { return partner_.size(); }
+  double reach() const { return support_ + skin_; }
+  double skin() const { return skin_; }
+
+ private:
+  Domain domain_;
+  double support_, skin_;
+  std::vector<Vec3> reference_;       // positions at the last build
+  std::vector<std::uint32_t> start_;  // size n + 1
+  std::vector<std::uint32_t> partner_;
+  std::vector<WallContact> contacts_;
+};
+
+}  // namespace laden::sph

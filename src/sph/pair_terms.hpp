@@ -1,0 +1,44 @@
+// The per-pair physics of weakly compressible SPH in the locally averaged
+// form, separate from the loops that visit pairs and from the threading.
+//   eq:continuity-SPH   D rho_a / Dt  = sum_b m_b u_ab . grad_a W_ab
+//   eq:momentum-SPH     D u_a / Dt    = - sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
+//                                       + sum_b m_b nu (rho_a + rho_b)/(rho_a rho_b)
+//                                         r_ab . grad_a W_ab / (r_ab^2 + delta^2) u_ab  + g + f_a/m_a
+// rho are superficial densities. With grad_a W_ab = F(r) r_ab both terms are
+// antisymmetric in (a, b), so one evaluation serves both particles of a pair.
+#pragma once
+#include "vec3.hpp"
+
+namespace laden::sph {
+
+// What the pair loop reads of a particle, packed for locality.
+struct PairInput {
+  Vec3 position;
+  Vec3 velocity;
+  double pressure_over_density2;  // p / rho_bar^2
+  double inverse_density;         // 1 / rho_bar
+  double mass;
+  double pad_;                    // 80 bytes, two cache-line friendly halves
+};
+
+struct PairRate {
+  Vec3 acceleration;
+  double density_rate = 0.0;
+};
+
+// One pair: d = r_a - r_b (minimum image), r2 = |d|^2 inside the support.
+// Adds to a and b. F = W'(r)/r; nu the kinematic viscosity; delta2 = (0.1 h)^2.
+inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, double r2, double F, double nu,
+                     double delta2, PairRate& rate_a, PairRate& rate_b) {
+  const Vec3 u = a.velocity - b.velocity;
+  const double u_dot_grad = F * dot(u, d);
+  rate_a.density_rate += b.mass * u_dot_grad;
+  rate_b.density_rate += a.mass * u_dot_grad;
+  const double pressure = -(a.pressure_over_density2 + b.pressure_over_density2) * F;
+  const double viscous = nu * (a.inverse_density + b.inverse_density) * F * r2 / (r2 + delta2);
+  const Vec3 s = pressure * d + viscous * u;
+  rate_a.acceleration += b.mass * s;
+  rate_b.acceleration -= a.mass * s;
+}
+
+}  // namespace laden::sph

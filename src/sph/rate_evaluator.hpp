@@ -1,0 +1,51 @@
+// Evaluates the rates of every fluid particle: pressure from eq:state, then
+// D rho/Dt and D u/Dt from the fluid pairs (pair_terms.hpp), the wall ghosts
+// (ghost_lattice.hpp), the body force and the external force per particle.
+// Threads split the half pair list into blocks of equal pair count; each
+// thread accumulates into its own buffer and the buffers are added in thread
+// order, so results are deterministic for a given thread count.
+#pragma once
+#include <vector>
+
+#include "domain.hpp"
+#include "equation_of_state.hpp"
+#include "fluid_particles.hpp"
+#include "ghost_lattice.hpp"
+#include "kernel.hpp"
+#include "neighbour_list.hpp"
+#include "pair_terms.hpp"
+
+namespace laden::sph {
+
+struct RateParameters {
+  TaitEquationOfState eos;
+  double kinematic_viscosity = 1e-6;
+  double delta_ratio = 0.1;  // delta / h, eq:momentum-SPH
+  Vec3 gravity;
+  double wall_min_distance = 0.0;  // floor of d_a in the ghost velocity factor, m
+};
+
+class RateEvaluator {
+ public:
+  RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters);
+
+  void evaluate(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
+                const GhostLattice& lattice);
+  const RateParameters& parameters() const { return parameters_; }
+  const Kernel& kernel() const { return kernel_; }
+
+ private:
+  template <class K>
+  void pair_loop(const K& kernel, const NeighbourList& list, std::size_t n);
+  void wall_loop(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
+                 const GhostLattice& lattice);
+
+  Kernel kernel_;
+  Domain domain_;
+  RateParameters parameters_;
+  std::vector<PairInput> inputs_;
+  std::vector<std::vector<PairRate>> thread_rates_;  // [0] is the result
+  std::vector<std::size_t> thread_start_;
+};
+
+}  // namespace laden::sph

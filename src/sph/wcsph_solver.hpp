@@ -1,0 +1,77 @@
+// Weakly compressible SPH (the paper's "Mesh-less model") advanced with a
+// kick-drift-kick leapfrog (Morris et al. 1997 use the same scheme), second
+// order with one rate evaluation per step:
+//   u_half  = u_n + dt/2 a_n,      rho_half = rho_n + dt/2 Drho_n
+//   x_{n+1} = x_n + dt u_half
+//   a_{n+1}, Drho_{n+1} evaluated at x_{n+1} with u, rho predicted at t_{n+1}
+//   u_{n+1} = u_half + dt/2 a_{n+1},  rho_{n+1} = rho_half + dt/2 Drho_{n+1}
+// The caller chooses dt (at most stable_time_step()), so a coupling can place
+// DEM sub-steps inside a fluid step. State that a restart needs: the
+// particles (with their last rates) and the neighbour list's reference
+// positions.
+#pragma once
+#include <vector>
+
+#include "domain.hpp"
+#include "fluid_particles.hpp"
+#include "ghost_lattice.hpp"
+#include "kernel.hpp"
+#include "neighbour_list.hpp"
+#include "rate_evaluator.hpp"
+#include "stability_guard.hpp"
+#include "time_step.hpp"
+#include "wall_surface.hpp"
+
+namespace laden::sph {
+
+struct WcsphParameters {
+  RateParameters rates;
+  double spacing = 0.0;            // dx, also the ghost lattice spacing
+  double neighbour_skin = 0.0;     // m
+  TimeStepRule time_step;
+  StabilityLimits limits;
+};
+
+class WcsphSolver {
+ public:
+  WcsphSolver(WcsphParameters parameters, const Kernel& kernel, const Domain& domain,
+              std::vector<WallSurface> walls, FluidParticles particles);
+
+  // Builds the neighbour list and evaluates the rates of the initial state.
+  void initialize();
+  // After restoring particles (with rates) and the list's reference positions.
+  void restore(FluidParticles particles, const std::vector<Vec3>& reference_positions);
+
+  double stable_time_step() const;
+  void advance(double dt);
+  // Multiplies every velocity by factor (the settling phase's damping).
+  void scale_velocities(double factor);
+  void check(double time) const;
+
+  const FluidParticles& particles() const { return particles_; }
+  // For a coupling: fluid fraction and external force per particle.
+  FluidParticles& particles_for_coupling() { return particles_; }
+  const NeighbourList& neighbours() const { return list_; }
+  const std::vector<WallSurface>& walls() const { return walls_; }
+  const Kernel& kernel() const { return kernel_; }
+  const Domain& domain() const { return domain_; }
+  const WcsphParameters& parameters() const { return parameters_; }
+  std::uint64_t neighbour_builds() const { return builds_; }
+
+ private:
+  void evaluate();
+
+  WcsphParameters parameters_;
+  Kernel kernel_;
+  Domain domain_;
+  std::vector<WallSurface> walls_;
+  FluidParticles particles_;
+  GhostLattice lattice_;
+  NeighbourList list_;
+  RateEvaluator evaluator_;
+  std::vector<Vec3> half_velocity_;
+  std::vector<double> half_density_;
+  std::uint64_t builds_ = 0;
+};
+
+}  // namespace laden::sph
