@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "campaign.hpp"
 #include "errors.hpp"
 #include "program.hpp"
 #include "runner.hpp"
@@ -100,6 +101,16 @@ int main(int argc, char** argv) {
   check_cmd->add_option("case", check_options.file, "case file (TOML)")->required();
   check_cmd->add_option("--set", check_options.overrides, "override a key: key.path=value (repeatable)");
 
+  app::CampaignOptions paper_options;
+  std::string campaign_file = std::string(LADEN_SOURCE_DIR) + "/cases/paper/campaign.toml";
+  auto* paper_cmd = cli.add_subcommand("paper", "run every case of the paper and write report/index.html");
+  paper_cmd->add_flag("--quick", paper_options.quick, "reduced resolution or duration (minutes, for CI)");
+  paper_cmd->add_flag("--force", paper_options.force, "rerun cases even when a matching run exists");
+  paper_cmd->add_option("--out", paper_options.report_dir, "report folder (default report)");
+  paper_cmd->add_option("--jobs", paper_options.jobs, "cases run at once (default: one per core)");
+  paper_cmd->add_option("--only", paper_options.only, "run only the cases whose name contains this");
+  paper_cmd->add_option("--campaign", campaign_file, "campaign file listing the runs");
+
   auto* help_cmd = cli.add_subcommand("help", "show commands, or 'help keys' for every case key");
   std::string topic;
   help_cmd->add_option("topic", topic, "keys");
@@ -115,6 +126,10 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_case(case_options, out_dir, threads, restart);
     if (*check_cmd) return check_case(check_options);
+    if (*paper_cmd) {
+      paper_options.laden_binary = fs::canonical("/proc/self/exe");
+      return app::run_campaign(app::load_campaign(campaign_file), paper_options, app::full_schema());
+    }
     if (*help_cmd && topic == "keys") {
       print_keys();
       return exit_code::ok;
