@@ -2,6 +2,7 @@
 
 #include "case_keys.hpp"
 #include "domain.hpp"
+#include "sph_simulation.hpp"
 
 namespace laden::app {
 
@@ -9,11 +10,13 @@ Schema full_schema() {
   Schema schema;
   run::declare_case_keys(schema);
   declare_domain_keys(schema);
+  run::declare_sph_keys(schema);
   return schema;
 }
 
 run::SimulationRegistry full_registry() {
   run::SimulationRegistry registry;
+  registry.add("sph", run::make_sph_simulation);
   return registry;
 }
 
