@@ -1,0 +1,147 @@
+#include "porosity_transfer_grid.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "errors.hpp"
+
+namespace laden::coupling {
+
+namespace {
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+  return q;
+}
+
+std::int64_t wrap(std::int64_t i, std::int64_t n) {
+  i %= n;
+  return i < 0 ? i + n : i;
+}
+
+// Sets bits [first, last] of a row stored in consecutive 64-bit words.
+void set_bits(std::uint64_t* words, int first, int last) {
+  while (first <= last) {
+    const int w = first >> 6, b = first & 63;
+    const int end = std::min(last, (w << 6) + 63) & 63;
+    const std::uint64_t upper = end == 63 ? ~0ull : ((1ull << (end + 1)) - 1);
+    const std::uint64_t lower = (1ull << b) - 1;
+    words[w] |= upper & ~lower;
+    first = (w + 1) << 6;
+  }
+}
+
+}  // namespace
+
+PorosityTransferGrid::PorosityTransferGrid(Vec3 lo, Vec3 hi, std::array<int, 3> cells,
+                                           std::array<bool, 3> periodic, int subcells_per_axis)
+    : lo_(lo), cells_(cells), periodic_(periodic), n_(subcells_per_axis) {
+  if (n_ < 1 || n_ > 1024)
+    throw InputError(fmt::format("fvm.subcells = {}: expected 1 to 1024 sub-cells per cell and axis", n_));
+  for (int a = 0; a < 3; ++a) {
+    if (cells_[a] < 1 || !(hi[a] > lo[a])) throw InputError("transfer grid: empty grid");
+    sub_[a] = (hi[a] - lo[a]) / (double(cells_[a]) * n_);
+  }
+  words_per_row_ = (n_ + 63) / 64;
+  words_per_cell_ = std::size_t(words_per_row_) * n_ * n_;
+  subcell_volume_ = sub_[0] * sub_[1] * sub_[2];
+  block_of_cell_.assign(cell_count(), -1);
+  marked_.assign(cell_count(), 0);
+}
+
+std::uint64_t* PorosityTransferGrid::row_bits(std::size_t cell, int sy, int sz) {
+  std::int32_t& block = block_of_cell_[cell];
+  if (block < 0) {
+    block = static_cast<std::int32_t>(touched_.size());
+    touched_.push_back(cell);
+    const std::size_t needed = touched_.size() * words_per_cell_;
+    if (pool_.size() < needed) pool_.resize(needed, 0);
+  }
+  return pool_.data() + std::size_t(block) * words_per_cell_ +
+         (std::size_t(sz) * n_ + sy) * words_per_row_;
+}
+
+void PorosityTransferGrid::mark_run(std::int64_t gx0, std::int64_t gx1, int cy, int sy, int cz, int sz) {
+  // gx0..gx1: global sub-cell indices along x (unwrapped on a periodic axis).
+  std::int64_t g = gx0;
+  while (g <= gx1) {
+    const std::int64_t cx_unwrapped = floor_div(g, n_);
+    const std::int64_t end = std::min(gx1, (cx_unwrapped + 1) * n_ - 1);
+    const int cx = static_cast<int>(periodic_[0] ? wrap(cx_unwrapped, cells_[0]) : cx_unwrapped);
+    set_bits(row_bits(cell_id(cx, cy, cz), sy, sz), int(g - cx_unwrapped * n_), int(end - cx_unwrapped * n_));
+    g = end + 1;
+  }
+}
+
+void PorosityTransferGrid::compute(std::span<const Vec3> centres, std::span<const double> radii,
+                                   std::vector<double>& fluid_fraction) {
+  if (centres.size() != radii.size()) throw std::logic_error("PorosityTransferGrid: centres and radii differ in size");
+  // Reset the bitmaps of the previous call.
+  std::fill(pool_.begin(), pool_.begin() + std::ptrdiff_t(touched_.size() * words_per_cell_), 0ull);
+  for (std::size_t cell : touched_) block_of_cell_[cell] = -1;
+  touched_.clear();
+
+  const std::int64_t total[3] = {std::int64_t(cells_[0]) * n_, std::int64_t(cells_[1]) * n_,
+                                 std::int64_t(cells_[2]) * n_};
+  for (std::size_t p = 0; p < centres.size(); ++p) {
+    const double r = radii[p];
+    if (!(r > 0.0)) continue;
+    Vec3 c = centres[p];
+    std::int64_t first[3], last[3];
+    bool empty = false;
+    for (int a = 0; a < 3; ++a) {
+      const double L = total[a] * sub_[a];
+      if (periodic_[a]) c[a] -= L * std::floor((c[a] - lo_[a]) / L);
+      // Sub-cell g has its centre at lo + (g + 0.5) h.
+      first[a] = static_cast<std::int64_t>(std::ceil((c[a] - r - lo_[a]) / sub_[a] - 0.5));
+      last[a] = static_cast<std::int64_t>(std::floor((c[a] + r - lo_[a]) / sub_[a] - 0.5));
+      if (periodic_[a]) {
+        last[a] = std::min(last[a], first[a] + total[a] - 1);  // a sphere wider than the box
+      } else {
+        first[a] = std::max<std::int64_t>(first[a], 0);
+        last[a] = std::min<std::int64_t>(last[a], total[a] - 1);
+      }
+      if (first[a] > last[a]) empty = true;
+    }
+    if (empty) continue;
+    const double r2 = r * r;
+    for (std::int64_t gz = first[2]; gz <= last[2]; ++gz) {
+      const double dz = lo_[2] + (gz + 0.5) * sub_[2] - c[2];
+      const std::int64_t wz = periodic_[2] ? wrap(gz, total[2]) : gz;
+      const int cz = int(wz / n_), sz = int(wz % n_);
+      for (std::int64_t gy = first[1]; gy <= last[1]; ++gy) {
+        const double dy = lo_[1] + (gy + 0.5) * sub_[1] - c[1];
+        const double chord2 = r2 - dy * dy - dz * dz;
+        if (chord2 < 0.0) continue;
+        const double half = std::sqrt(chord2);
+        std::int64_t x0 = static_cast<std::int64_t>(std::ceil((c[0] - half - lo_[0]) / sub_[0] - 0.5));
+        std::int64_t x1 = static_cast<std::int64_t>(std::floor((c[0] + half - lo_[0]) / sub_[0] - 0.5));
+        if (periodic_[0]) {
+          x1 = std::min(x1, x0 + total[0] - 1);
+        } else {
+          x0 = std::max<std::int64_t>(x0, 0);
+          x1 = std::min<std::int64_t>(x1, total[0] - 1);
+        }
+        if (x0 > x1) continue;
+        const std::int64_t wy = periodic_[1] ? wrap(gy, total[1]) : gy;
+        mark_run(x0, x1, int(wy / n_), int(wy % n_), cz, sz);
+      }
+    }
+  }
+
+  std::fill(marked_.begin(), marked_.end(), 0u);
+  for (std::size_t cell : touched_) {
+    const std::uint64_t* bits = pool_.data() + std::size_t(block_of_cell_[cell]) * words_per_cell_;
+    std::uint32_t count = 0;
+    for (std::size_t w = 0; w < words_per_cell_; ++w) count += static_cast<std::uint32_t>(std::popcount(bits[w]));
+    marked_[cell] = count;
+  }
+  const double per_cell = double(n_) * n_ * n_;
+  fluid_fraction.resize(cell_count());
+  for (std::size_t cell = 0; cell < cell_count(); ++cell) fluid_fraction[cell] = 1.0 - marked_[cell] / per_cell;
+}
+
+}  // namespace laden::coupling
