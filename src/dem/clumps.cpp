@@ -100,7 +100,6 @@ void ClumpSet::kick(double half_dt) {
 
 void ClumpSet::drift(double dt, ParticleStore& p, const Domain& domain) {
   const auto n = static_cast<std::ptrdiff_t>(count());
-#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t cs = 0; cs < n; ++cs) {
     const auto c = static_cast<std::size_t>(cs);
     if (fixed_[c]) continue;
@@ -121,7 +120,6 @@ void ClumpSet::drift(double dt, ParticleStore& p, const Domain& domain) {
 
 void ClumpSet::gather(const ParticleStore& p) {
   const auto n = static_cast<std::ptrdiff_t>(count());
-#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t cs = 0; cs < n; ++cs) {
     const auto c = static_cast<std::size_t>(cs);
     Vec3 f, t;

@@ -7,6 +7,7 @@
 
 #include "errors.hpp"
 #include "gravity_ramp.hpp"
+#include "parallel_chunks.hpp"
 
 namespace laden::dem {
 
@@ -41,7 +42,8 @@ void DemSolver::rebuild_neighbours() {
   if (!sort) return;
   const auto new_to_old = neighbours_.new_to_old();
   if (walls_ > 0) {
-    std::vector<Vec3> moved(wall_history_.size());
+    std::vector<Vec3>& moved = wall_history_scratch_;
+    moved.resize(wall_history_.size());
     for (std::size_t i = 0; i < new_to_old.size(); ++i)
       for (std::size_t w = 0; w < walls_; ++w) moved[i * walls_ + w] = wall_history_[new_to_old[i] * walls_ + w];
     wall_history_.swap(moved);
@@ -68,31 +70,38 @@ void DemSolver::step(double dt) {
   // Opening half kick and drift of free spheres; guards; largest displacement
   // since the last neighbour build.
   const auto reference = neighbours_.reference_position();
-  double max_move2 = 0.0;
-  int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_move2) reduction(| : bad)
-  for (std::ptrdiff_t is = 0; is < n; ++is) {
-    const auto i = static_cast<std::size_t>(is);
-    if (!p.fixed[i] && p.clump[i] == no_clump) {
-      p.velocity[i] += p.force[i] * (half / p.mass[i]);
-      p.angular_velocity[i] += p.torque[i] * (half / p.moment_of_inertia[i]);
-      Vec3 x = p.position[i] + p.velocity[i] * dt;
-      if (any_periodic_) x = domain_.wrap(x);
-      p.position[i] = x;
-    }
-    const Vec3& x = p.position[i];
-    if (!is_finite(x) || !domain_.inside(x)) bad = 1;
-    const Vec3 d = any_periodic_ ? domain_.minimum_image(x - reference[i]) : x - reference[i];
-    max_move2 = std::max(max_move2, norm2(d));
-  }
+  struct Moved {
+    double max_move2 = 0.0;
+    int bad = 0;
+  };
+  const Moved moved = reduce_chunks(
+      n, Moved{},
+      [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+        Moved m;
+        for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+          if (!p.fixed[i] && p.clump[i] == no_clump) {
+            p.velocity[i] += p.force[i] * (half / p.mass[i]);
+            p.angular_velocity[i] += p.torque[i] * (half / p.moment_of_inertia[i]);
+            Vec3 x = p.position[i] + p.velocity[i] * dt;
+            if (any_periodic_) x = domain_.wrap(x);
+            p.position[i] = x;
+          }
+          const Vec3& x = p.position[i];
+          if (!is_finite(x) || !domain_.inside(x)) m.bad = 1;
+          const Vec3 d = any_periodic_ ? domain_.minimum_image(x - reference[i]) : x - reference[i];
+          m.max_move2 = std::max(m.max_move2, norm2(d));
+        }
+        return m;
+      },
+      [](Moved a, Moved b) { return Moved{std::max(a.max_move2, b.max_move2), a.bad | b.bad}; });
   time_ += dt;
   ++steps_;
-  if (bad)
+  if (moved.bad)
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (!is_finite(p.position[i]) || !domain_.inside(p.position[i])) fail_position(i);
 
   const double trigger = 0.5 * settings_.skin;
-  if (max_move2 > trigger * trigger) rebuild_neighbours();
+  if (moved.max_move2 > trigger * trigger) rebuild_neighbours();
 
   compute_forces(dt, half);
   if (!clumps_.empty()) {
@@ -134,9 +143,8 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
   const Domain& domain = domain_;
   const auto n = static_cast<std::ptrdiff_t>(start.size()) - 1;
 
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t is = 0; is < n; ++is) {
-    const auto i = static_cast<std::size_t>(is);
+  for_chunks(n, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+  for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
     const Vec3 xi = x[i];
     const double ri = radius[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
@@ -164,6 +172,7 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
       touching[k] = 1;
     }
   }
+  });
 }
 
 // Per sphere: pair contributions in a fixed order, walls, gravity (eq:f_g_damping)
@@ -184,11 +193,9 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
   const auto& planes = domain_.walls;
   const std::size_t max_contacts = settings_.max_contacts;
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
-  int bad_velocity = 0, crowded = 0;
-
-#pragma omp parallel for schedule(static) reduction(| : bad_velocity, crowded)
-  for (std::ptrdiff_t is = 0; is < n; ++is) {
-    const auto i = static_cast<std::size_t>(is);
+  const int flags = reduce_chunks(n, 0, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+  int bad = 0;  // 1: non-finite velocity, 2: too many contacts
+  for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
     const double ri = p.radius[i];
     Vec3 f = p.external_force[i] + ramped_gravity_force(g, p.volume[i], p.density[i], rho_amb, xi);
     Vec3 t;
@@ -222,17 +229,19 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
     }
     p.force[i] = f;
     p.torque[i] = t;
-    if (contacts > max_contacts) crowded = 1;
+    if (contacts > max_contacts) bad |= 2;
     if (half_kick > 0.0 && !p.fixed[i] && p.clump[i] == no_clump) {
       p.velocity[i] += f * (half_kick / p.mass[i]);
       p.angular_velocity[i] += t * (half_kick / p.moment_of_inertia[i]);
-      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) bad_velocity = 1;
+      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) bad |= 1;
     }
   }
-  if (crowded)
+  return bad;
+  }, [](int a, int b) { return a | b; });
+  if (flags & 2)
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (contacts_of(i) > max_contacts) fail_contacts(i);
-  if (bad_velocity)
+  if (flags & 1)
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) fail_velocity(i);
 }

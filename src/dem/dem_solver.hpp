@@ -104,6 +104,7 @@ class DemSolver {
   std::size_t walls_ = 0;
   std::vector<double> wall_mu_;
   std::vector<Vec3> wall_history_;  // sphere-major: [i * walls + w]
+  std::vector<Vec3> wall_history_scratch_;
   bool any_periodic_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

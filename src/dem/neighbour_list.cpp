@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "parallel_chunks.hpp"
+
 namespace laden::dem {
 
 namespace {
@@ -57,12 +59,13 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
       if (r2 < reach * reach) emit(j);
     });
   };
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t is = 0; is < ns; ++is) {
-    std::uint32_t c = 0;
-    visit_pairs(static_cast<std::uint32_t>(is), [&](std::uint32_t) { ++c; });
-    counts_[is + 1] = c;
-  }
+  for_chunks(ns, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t is = begin; is < end; ++is) {
+      std::uint32_t c = 0;
+      visit_pairs(static_cast<std::uint32_t>(is), [&](std::uint32_t) { ++c; });
+      counts_[is + 1] = c;
+    }
+  });
   start_.resize(n + 1);
   start_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + counts_[i + 1];
@@ -72,8 +75,8 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
   pair_force_.assign(pairs, Vec3{});
   pair_n_cross_ft_.assign(pairs, Vec3{});
   touching_.assign(pairs, 0);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t is = 0; is < ns; ++is) {
+  for_chunks(ns, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+  for (std::ptrdiff_t is = begin; is < end; ++is) {
     const auto i = static_cast<std::uint32_t>(is);
     std::uint32_t k = start_[i];
     visit_pairs(i, [&](std::uint32_t j) { partner_[k++] = j; });
@@ -92,6 +95,7 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
       }
     }
   }
+  });
   if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
   reference_.assign(p.position.begin(), p.position.end());
   build_gather(n);

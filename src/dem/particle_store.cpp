@@ -46,12 +46,9 @@ void ParticleStore::permute(std::span<const std::uint32_t> new_to_old) {
     apply(*f, new_to_old, scratch_vec3_);
   for (auto* f : {&radius, &density, &volume, &mass, &moment_of_inertia, &contact_inverse_mass})
     apply(*f, new_to_old, scratch_real_);
-  std::vector<std::int64_t> ids;
-  apply(id, new_to_old, ids);
-  std::vector<std::uint8_t> flags;
-  apply(fixed, new_to_old, flags);
-  std::vector<std::int32_t> clumps;
-  apply(clump, new_to_old, clumps);
+  apply(id, new_to_old, scratch_id_);
+  apply(fixed, new_to_old, scratch_flag_);
+  apply(clump, new_to_old, scratch_clump_);
 }
 
 std::size_t ParticleStore::index_of(std::int64_t sphere_id) const {

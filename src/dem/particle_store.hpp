@@ -64,6 +64,9 @@ struct ParticleStore {
   std::int64_t next_id_ = 0;
   std::vector<Vec3> scratch_vec3_;
   std::vector<double> scratch_real_;
+  std::vector<std::int64_t> scratch_id_;
+  std::vector<std::uint8_t> scratch_flag_;
+  std::vector<std::int32_t> scratch_clump_;
 };
 
 inline double sphere_volume(double radius) { return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; }
