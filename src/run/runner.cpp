@@ -75,6 +75,7 @@ class RunLoop {
     series_.advance_past(sim_.time());
     frames_.advance_past(sim_.time());
     checkpoints_.advance_past(sim_.time());
+    announce_next_checkpoint();
 
     const double t_start = sim_.time();
     const std::uint64_t steps_start = sim_.step_count();
@@ -99,6 +100,7 @@ class RunLoop {
         if (checkpoints_.due(sim_.time())) {
           checkpoints_.advance_past(sim_.time());
           write_checkpoint();
+          announce_next_checkpoint();
         }
         const auto now = Clock::now();
         if (std::chrono::duration<double>(now - last_progress).count() >= progress_interval_) {
@@ -120,11 +122,17 @@ class RunLoop {
     sim_.finish(out_, results);
     series_file_->flush();
     progress(start, Clock::now(), t_start, steps_start);
+    digest_ = state_digest();
     write_summary(start, "completed", "", &results);
     return exit_code::ok;
   }
 
  private:
+  void announce_next_checkpoint() {
+    const double t = checkpoints_.next * checkpoints_.interval;
+    if (checkpoints_.interval > 0 && t < sim_.end_time()) sim_.schedule_stop(t);
+  }
+
   void open_series() {
     auto columns = sim_.series_columns();
     columns.insert(columns.begin(), "t");
@@ -157,6 +165,25 @@ class RunLoop {
     writer.value(checkpoints_.next);
     sim_.save(writer);
     writer.commit();
+  }
+
+  // FNV-1a digest of the simulation's saved state: two runs with the same digest
+  // ended in bit-identical states (used by the restart test).
+  std::string state_digest() {
+    const auto file = out_.file("state.digest.tmp");
+    {
+      io::CheckpointWriter writer(file);
+      sim_.save(writer);
+      writer.commit();
+    }
+    std::ifstream in(file, std::ios::binary);
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (char c; in.get(c);) {
+      hash ^= static_cast<unsigned char>(c);
+      hash *= 1099511628211ULL;
+    }
+    std::filesystem::remove(file);
+    return fmt::format("{:016x}", hash);
   }
 
   void restore(const std::filesystem::path& file) {
@@ -201,6 +228,7 @@ class RunLoop {
     summary["steps"] = sim_.step_count();
     summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (options_.restart) summary["restarted_from"] = options_.restart->string();
+    if (!digest_.empty()) summary["state_digest"] = digest_;
     summary["results"] = results ? *results : nlohmann::json::object();
     summary["parameters"] = parameters_json(config_);
     std::ofstream(out_.file("summary.json")) << summary.dump(2) << '\n';
@@ -213,6 +241,7 @@ class RunLoop {
   Schedule series_, frames_, checkpoints_;
   double progress_interval_ = 2.0;
   int frame_ = 0;
+  std::string digest_;
   std::unique_ptr<io::CsvWriter> series_file_;
   std::map<std::string, io::PvdCollection> collections_;
 };

@@ -29,6 +29,10 @@ class Simulation {
   virtual std::uint64_t step_count() const = 0;
   // One step (a fluid step with its DEM sub-steps). Throws NumericalError.
   virtual void advance() = 0;
+  // The runner will checkpoint at time t: a simulation with a variable time
+  // step ends a step exactly there, so a run restarted from that checkpoint is
+  // bit for bit the run that went on. Fixed-step simulations may ignore it.
+  virtual void schedule_stop(double /*t*/) {}
   // Columns of series.csv after "t", and the values now.
   virtual std::vector<std::string> series_columns() const = 0;
   virtual std::vector<double> series_values() const = 0;

@@ -132,3 +132,21 @@ TEST(Runner, WritesSeriesFramesAndSummary) {
 
 }  // namespace
 }  // namespace laden::run
+
+namespace laden::run {
+namespace {
+
+TEST(Runner, StateDigestMatchesForIdenticalStatesOnly) {
+  auto digest = [](double end, double x0, const std::string& dir) {
+    Oscillator sim(end, 1e9);
+    sim.x_ = x0;
+    io::OutputDir out(fresh(dir));
+    EXPECT_EQ(run_to_end(sim, case_config(end), out, quiet_options()), exit_code::ok);
+    return nlohmann::json::parse(std::ifstream(out.root() / "summary.json"))["state_digest"].get<std::string>();
+  };
+  EXPECT_EQ(digest(1.0, 1.0, "d1"), digest(1.0, 1.0, "d2"));
+  EXPECT_NE(digest(1.0, 1.0, "d3"), digest(1.0, 1.0 + 1e-15, "d4"));
+}
+
+}  // namespace
+}  // namespace laden::run
