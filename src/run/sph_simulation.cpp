@@ -38,6 +38,9 @@ class SphSimulation final : public Simulation {
   double time() const override { return time_; }
   double end_time() const override { return end_time_; }
   std::uint64_t step_count() const override { return steps_; }
+  void schedule_stop(double t) override {
+    stops_.insert(std::upper_bound(stops_.begin(), stops_.end(), t), t);
+  }
 
   void advance() override {
     const double stable = solver_.stable_time_step();

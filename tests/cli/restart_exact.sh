@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Exact restart: running to 2T, or to T and then restarting from the
+# checkpoint to 2T, must end in bit-identical states (same state_digest in
+# summary.json). A run from a perturbed start must not (the check can fail).
+set -u
+laden=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+digest() { grep -o '"state_digest": "[0-9a-f]*"' "$1/summary.json" | cut -d'"' -f4; }
+
+check_case() {  # name, case file, T, a perturbing override, extra --set arguments...
+  local name=$1 case_file=$2 T=$3 perturb=$4
+  shift 4
+  local T2
+  T2=$(awk "BEGIN{print 2*$T}")
+  local common=(--threads 2 --set case.checkpoint_interval=$T --set case.output_interval=0 "$@")
+  "$laden" run "$case_file" --out "$work/$name.straight" --set case.end_time=$T2 "${common[@]}" > "$work/$name.log" 2>&1 || { echo "FAIL $name: straight run failed"; cat "$work/$name.log"; failures=$((failures+1)); return; }
+  "$laden" run "$case_file" --out "$work/$name.half" --set case.end_time=$T "${common[@]}" >> "$work/$name.log" 2>&1 || { echo "FAIL $name: first half failed"; failures=$((failures+1)); return; }
+  "$laden" run "$case_file" --out "$work/$name.resumed" --set case.end_time=$T2 --restart "$work/$name.half/checkpoint.bin" "${common[@]}" >> "$work/$name.log" 2>&1 || { echo "FAIL $name: restart failed"; cat "$work/$name.log"; failures=$((failures+1)); return; }
+  local a b
+  a=$(digest "$work/$name.straight")
+  b=$(digest "$work/$name.resumed")
+  if [ -z "$a" ] || [ "$a" != "$b" ]; then
+    echo "FAIL $name: straight $a, resumed $b"; failures=$((failures+1))
+  else
+    echo "ok   $name: straight and resumed runs end in the same state ($a)"
+  fi
+  # A restart into a case with other physics must not pass as the same run.
+  "$laden" run "$case_file" --out "$work/$name.other" --set case.end_time=$T2 --restart "$work/$name.half/checkpoint.bin" "${common[@]}" --set "$perturb" >> "$work/$name.log" 2>&1
+  local c
+  c=$(digest "$work/$name.other")
+  if [ "$c" = "$a" ]; then echo "FAIL $name: a changed run gave the same digest"; failures=$((failures+1)); fi
+}
+
+check_case poiseuille "$src/cases/paper/poiseuille.toml" 0.002 "fluid.gravity=[9,0,0]" --set "sph.analysis.times=[0.001]"
+[ -f "$src/cases/demo/settling_bed.toml" ] && check_case settling_bed "$src/cases/demo/settling_bed.toml" 0.02 "solids.gravity=[0,0,-9]"
+[ $failures -eq 0 ]
