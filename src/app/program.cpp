@@ -1,7 +1,9 @@
 #include "program.hpp"
 
 #include "case_keys.hpp"
+#include "dem_simulation.hpp"
 #include "domain.hpp"
+#include "fvm_simulation.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::app {
@@ -10,13 +12,17 @@ Schema full_schema() {
   Schema schema;
   run::declare_case_keys(schema);
   declare_domain_keys(schema);
+  run::declare_dem_keys(schema);
   run::declare_sph_keys(schema);
+  run::declare_fvm_keys(schema);
   return schema;
 }
 
 run::SimulationRegistry full_registry() {
   run::SimulationRegistry registry;
+  registry.add("none", run::make_dem_simulation);
   registry.add("sph", run::make_sph_simulation);
+  registry.add("fvm", run::make_fvm_simulation);
   return registry;
 }
 
