@@ -33,7 +33,9 @@ TEST(PorosityTransferGrid, SphereInsideOneCellGivesItsVolume) {
   EXPECT_LT(error, 0.01);
   EXPECT_NEAR(eps[middle], 1.0 - V / (0.0143 * 0.0143 * 0.0202), 0.01 * V / (0.0143 * 0.0143 * 0.0202));
   for (std::size_t cell = 0; cell < eps.size(); ++cell) {
-    if (cell != middle) EXPECT_EQ(eps[cell], 1.0);
+    if (cell != middle) {
+      EXPECT_EQ(eps[cell], 1.0);
+    }
   }
   // Finer sub-cells converge.
   PorosityTransferGrid fine(Vec3{}, Vec3{3 * 0.0143, 3 * 0.0143, 3 * 0.0202}, {3, 3, 3}, {false, false, false}, 120);

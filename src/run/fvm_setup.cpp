@@ -1,0 +1,138 @@
+#include "fvm_setup.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "errors.hpp"
+
+namespace laden::run {
+
+fvm::Grid fvm_grid_from_config(const Config& config, const Domain& domain) {
+  if (!config.has("fvm.cells")) config.fail("fvm.cells", "[nx, ny, nz] cells per axis, required for fluid.method = \"fvm\"");
+  const auto values = config.reals("fvm.cells");
+  std::array<int, 3> cells{};
+  for (int a = 0; a < 3; ++a) {
+    if (!(values[a] >= 1.0) || std::floor(values[a]) != values[a] || values[a] > 4096.0)
+      config.fail("fvm.cells", "three whole numbers of cells between 1 and 4096");
+    cells[a] = static_cast<int>(values[a]);
+  }
+  if (domain.dimension == 2 && cells[2] != 1) config.fail("fvm.cells", "nz = 1 for a 2D case");
+  return fvm::grid_from_domain(domain, cells);
+}
+
+fvm::FvmSettings fvm_settings_from_config(const Config& config) {
+  fvm::FvmSettings s;
+  s.density = config.real("fluid.density");
+  s.viscosity = config.real("fluid.viscosity");
+  s.gravity = config.vec3("fluid.gravity");
+  s.courant = config.real("fvm.courant");
+  if (config.real("fvm.max_dt") > 0.0) s.max_dt = config.real("fvm.max_dt");
+  s.convection = fvm::convection_scheme_from_name(config.string("fvm.convection"));
+  s.pressure_solver = config.string("fvm.pressure_solver");
+  s.pressure.tolerance = config.real("fvm.pressure_tolerance");
+  s.pressure.max_iterations = static_cast<int>(config.integer("fvm.pressure_max_iterations"));
+  s.pressure_norm_full = config.string("fvm.pressure_residual") == "full_pressure";
+  s.momentum_solver = config.string("fvm.momentum_solver");
+  s.momentum.tolerance = config.real("fvm.momentum_tolerance");
+  s.divergence_courant = config.real("fvm.divergence_courant");
+  return s;
+}
+
+fvm::VelocitySampling fvm_velocity_sampling(const Config& config) {
+  return config.string("fvm.velocity_sampling") == "trilinear" ? fvm::VelocitySampling::trilinear
+                                                               : fvm::VelocitySampling::cell;
+}
+
+void apply_fvm_initial_conditions(const Config& config, fvm::FvmSolver& solver) {
+  const Vec3 u0 = config.vec3("fvm.initial_velocity");
+  solver.set_velocity([u0](const Vec3&) { return u0; });
+  if (!config.boolean("fvm.hydrostatic_initial_pressure")) return;
+  const fvm::Grid& grid = solver.grid();
+  // Reference point: the centre of the first open face, else the lower corner.
+  Vec3 reference = grid.lo();
+  double reference_pressure = 0.0;
+  bool found = false;
+  for (int f = 0; f < 6 && !found; ++f) {
+    const int axis = f / 2, side = f % 2;
+    if (grid.face(axis, side).kind != fvm::FaceKind::open) continue;
+    reference = 0.5 * (grid.lo() + grid.hi());
+    reference[axis] = side == 0 ? grid.lo()[axis] : grid.hi()[axis];
+    reference_pressure = grid.face(axis, side).pressure;
+    found = true;
+  }
+  Vec3 g = solver.settings().gravity;
+  for (int a = 0; a < 3; ++a)
+    if (grid.periodic(a)) g[a] = 0.0;  // no hydrostatic gradient along a periodic axis
+  const double rho = solver.settings().density;
+  solver.set_pressure([=](const Vec3& x) { return reference_pressure + rho * dot(g, x - reference); });
+}
+
+std::vector<double> PorousZone::implicit_coefficient(const fvm::FvmSolver& solver) const {
+  const fvm::Grid& grid = solver.grid();
+  const double r = 0.5 * sphere_diameter;
+  const double sphere_volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double spheres_per_volume = (1.0 - fluid_fraction) / sphere_volume;
+  std::vector<double> K(cell_count, 0.0);
+  coupling::DragInput in;
+  in.diameter = sphere_diameter;
+  in.fluid_fraction = fluid_fraction;
+  in.fluid_density = solver.settings().density;
+  in.fluid_viscosity = solver.settings().viscosity;
+  for (int k = 0; k < grid.n(2); ++k)
+    for (int j = 0; j < grid.n(1); ++j)
+      for (int i = 0; i < grid.n(0); ++i) {
+        const std::size_t c = grid.cell_id(i, j, k);
+        if (!inside[c]) continue;
+        in.relative_velocity = solver.cell_velocity(i, j, k);  // spheres at rest
+        K[c] = spheres_per_volume * drag->evaluate(in).coefficient;
+      }
+  return K;
+}
+
+Vec3 PorousZone::mean_velocity(const fvm::FvmSolver& solver) const {
+  const fvm::Grid& grid = solver.grid();
+  Vec3 sum;
+  std::size_t count = 0;
+  for (int k = 0; k < grid.n(2); ++k)
+    for (int j = 0; j < grid.n(1); ++j)
+      for (int i = 0; i < grid.n(0); ++i)
+        if (inside[grid.cell_id(i, j, k)]) {
+          sum += solver.cell_velocity(i, j, k);
+          ++count;
+        }
+  return count ? sum / double(count) : sum;
+}
+
+std::unique_ptr<PorousZone> make_porous_zone(const Config& config, fvm::FvmSolver& solver) {
+  if (!config.boolean("fvm.porous_zone.enabled")) return nullptr;
+  const fvm::Grid& grid = solver.grid();
+  auto zone = std::make_unique<PorousZone>();
+  const Vec3 lo = config.has("fvm.porous_zone.lo") ? config.vec3("fvm.porous_zone.lo") : grid.lo();
+  const Vec3 hi = config.has("fvm.porous_zone.hi") ? config.vec3("fvm.porous_zone.hi") : grid.hi();
+  zone->fluid_fraction = config.real("fvm.porous_zone.fluid_fraction");
+  zone->sphere_diameter = config.real("fvm.porous_zone.sphere_diameter");
+  zone->drag = coupling::make_drag_law_registry().make(config.string("coupling.drag"), config);
+  zone->cell_count = grid.cell_count();
+  zone->inside.assign(grid.cell_count(), 0);
+  std::vector<double> eps(grid.cell_count(), 1.0);
+  std::size_t cells_inside = 0;
+  for (int k = 0; k < grid.n(2); ++k)
+    for (int j = 0; j < grid.n(1); ++j)
+      for (int i = 0; i < grid.n(0); ++i) {
+        const Vec3 x = grid.cell_centre(i, j, k);
+        bool in = true;
+        for (int a = 0; a < 3; ++a) in = in && x[a] >= lo[a] && x[a] <= hi[a];
+        if (!in) continue;
+        const std::size_t c = grid.cell_id(i, j, k);
+        zone->inside[c] = 1;
+        eps[c] = zone->fluid_fraction;
+        ++cells_inside;
+      }
+  if (cells_inside == 0) config.fail("fvm.porous_zone.lo", "a zone that holds at least one cell centre");
+  solver.initialise_fluid_fraction(eps);
+  return zone;
+}
+
+}  // namespace laden::run
