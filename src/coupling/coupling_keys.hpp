@@ -1,0 +1,38 @@
+// Case-file keys of the fluid-solid coupling, coupling.* (shared by both
+// fluid methods; the drag law's key coupling.drag is declared with the drag
+// registry in drag_law.hpp), and the settings they make.
+//   coupling.mode   "two-way": the fluid sees eps (eq:state) and the reaction
+//                   of F_int (eq:f_int_S-F); "one-way": the fluid sees eps = 1
+//                   and no source, the solids still feel the fluid (the
+//                   paper, section "Solid particle sedimentation test").
+#pragma once
+#include <string>
+
+#include "config.hpp"
+#include "schema.hpp"
+
+namespace laden::coupling {
+
+enum class CouplingMode { one_way, two_way };
+
+// How eq:fluid-fraction-boundary corrects a fluid particle near walls:
+// the nearest wall only (the paper: corners are not corrected), the product
+// of the factors of every wall in reach, or no correction.
+enum class WallCorrection { nearest, product, none };
+
+struct CouplingSettings {
+  CouplingMode mode = CouplingMode::two_way;
+  WallCorrection wall_correction = WallCorrection::nearest;
+  double min_fluid_fraction = 0.2;  // floor of eps_a
+  double release_time = 0.0;        // solids are held until then, s
+  double fluid_gravity_time = 0.0;  // fluid.gravity acts from then on, s
+  double pair_skin = 0.0;           // skin of the fluid-solid pair list, m
+  bool fraction_matched_fill = true;
+};
+
+void declare_coupling_keys(Schema& schema);
+// pair_skin is given in units of the smoothing length h.
+CouplingSettings coupling_settings_from_config(const Config& config, double smoothing_length);
+std::string to_string(CouplingMode mode);
+
+}  // namespace laden::coupling

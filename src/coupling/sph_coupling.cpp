@@ -1,0 +1,55 @@
+#include "sph_coupling.hpp"
+
+#include "sph_force_distribution.hpp"
+
+namespace laden::coupling {
+
+SphSolidCoupling::SphSolidCoupling(const sph::Kernel& kernel, const Domain& domain, const CouplingSettings& settings,
+                                   std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity)
+    : kernel_(kernel),
+      domain_(domain),
+      settings_(settings),
+      drag_(std::move(drag)),
+      fraction_(kernel, domain, settings.wall_correction, settings.min_fluid_fraction),
+      pairs_(domain, sph::kernel_support(kernel), settings.pair_skin) {
+  physics_.fluid_density = fluid_density;
+  physics_.fluid_viscosity = fluid_viscosity;
+}
+
+void SphSolidCoupling::refresh(const sph::FluidParticles& fluid, const dem::ParticleStore& solids) {
+  solid_position_.assign(solids.position.begin(), solids.position.begin() + solids.owned());
+  const std::span<const Vec3> fluid_position(fluid.position.data(), fluid.owned());
+  if (pairs_.needs_rebuild(fluid_position, solid_position_)) pairs_.build(fluid_position, solid_position_);
+}
+
+void SphSolidCoupling::update_fluid_fraction(const sph::FluidParticles& fluid, const dem::ParticleStore& solids) {
+  refresh(fluid, solids);
+  fraction_.compute(std::span<const Vec3>(fluid.position.data(), fluid.owned()), solid_position_,
+                    std::span<const double>(solids.volume.data(), solids.owned()), pairs_, eps_);
+}
+
+void SphSolidCoupling::sample(const sph::FluidParticles& fluid, const dem::ParticleStore& solids,
+                              const Vec3& gravity) {
+  refresh(fluid, solids);
+  if (eps_.size() != fluid.owned()) update_fluid_fraction(fluid, solids);
+  sample_fluid_at_solids(kernel_, domain_, fluid, eps_, solid_position_, pairs_, samples_);
+  at_solid_.resize(samples_.size());
+  for (std::size_t i = 0; i < samples_.size(); ++i)
+    at_solid_[i] = FluidAtSolid{samples_[i].weight > 0.0, samples_[i].fluid_fraction, samples_[i].fluid_velocity};
+  physics_.gravity = gravity;
+  interaction_forces(*drag_, solids, at_solid_, physics_, interactions_);
+  interaction_force_.resize(interactions_.size());
+  for (std::size_t i = 0; i < interactions_.size(); ++i) interaction_force_[i] = interactions_[i].interaction;
+}
+
+void SphSolidCoupling::distribute(const sph::FluidParticles& fluid) {
+  distribute_to_fluid(kernel_, domain_, fluid, solid_position_, samples_, interaction_force_, pairs_, fluid_force_);
+}
+
+void SphSolidCoupling::restore(std::vector<double> eps, const std::vector<Vec3>& fluid_reference,
+                               const std::vector<Vec3>& solid_reference) {
+  eps_ = std::move(eps);
+  pairs_.build(fluid_reference, solid_reference);
+}
+
+}  // namespace laden::coupling

@@ -1,0 +1,71 @@
+// The DEM-SPH coupling of one step (docs/coupling.md):
+//   sample()                  eps_i, u_f,i at every solid, then F_D and F_int
+//   distribute()              two-way: f_a of eq:f_int_S-F for every fluid particle
+//   update_fluid_fraction()   eps_a of eq:fluid-fraction(-boundary) from the solids now
+// The fluid fractions eps_a are always computed (the solids' drag needs
+// them); whether the fluid sees them (two-way) is the caller's choice. The
+// solid positions are copied at each call, so the passes of one step see one
+// consistent set; the fluid-solid pair list is rebuilt when needed.
+#pragma once
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "coupling_keys.hpp"
+#include "domain.hpp"
+#include "drag_law.hpp"
+#include "fluid_particles.hpp"
+#include "interaction_force.hpp"
+#include "kernel.hpp"
+#include "particle_store.hpp"
+#include "sph_fluid_fraction.hpp"
+#include "sph_solid_pairs.hpp"
+#include "sph_solid_sampling.hpp"
+
+namespace laden::coupling {
+
+class SphSolidCoupling {
+ public:
+  SphSolidCoupling(const sph::Kernel& kernel, const Domain& domain, const CouplingSettings& settings,
+                   std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity);
+
+  void update_fluid_fraction(const sph::FluidParticles& fluid, const dem::ParticleStore& solids);
+  // gravity: acting on the fluid now (the buoyancy term of F_int).
+  void sample(const sph::FluidParticles& fluid, const dem::ParticleStore& solids, const Vec3& gravity);
+  void distribute(const sph::FluidParticles& fluid);
+
+  // Per fluid particle.
+  const std::vector<double>& fluid_fraction() const { return eps_; }
+  const std::vector<Vec3>& fluid_force() const { return fluid_force_; }
+  // Per solid, by the store's index at the last sample().
+  const std::vector<SolidSample>& samples() const { return samples_; }
+  const std::vector<SolidInteraction>& interactions() const { return interactions_; }
+  const std::vector<Vec3>& sampled_positions() const { return solid_position_; }
+
+  const CouplingSettings& settings() const { return settings_; }
+  const FluidSolidPairs& pairs() const { return pairs_; }
+  const DragLaw& drag() const { return *drag_; }
+  // Restart: the fluid fractions and the pair list's reference positions.
+  void restore(std::vector<double> eps, const std::vector<Vec3>& fluid_reference,
+               const std::vector<Vec3>& solid_reference);
+
+ private:
+  void refresh(const sph::FluidParticles& fluid, const dem::ParticleStore& solids);
+
+  sph::Kernel kernel_;
+  Domain domain_;
+  CouplingSettings settings_;
+  std::unique_ptr<DragLaw> drag_;
+  InteractionPhysics physics_;
+  SphFluidFraction fraction_;
+  FluidSolidPairs pairs_;
+  std::vector<Vec3> solid_position_;
+  std::vector<double> eps_;
+  std::vector<SolidSample> samples_;
+  std::vector<FluidAtSolid> at_solid_;
+  std::vector<SolidInteraction> interactions_;
+  std::vector<Vec3> interaction_force_;
+  std::vector<Vec3> fluid_force_;
+};
+
+}  // namespace laden::coupling

@@ -1,0 +1,21 @@
+// The reaction of the interaction force on the fluid particles, eq:f_int_S-F:
+//   f_a = sum_i f_ai,   f_ai = - V_a W_ai / (sum_b V_b W_bi) F_int,i
+// with the weights S_i of the sampling (sph_solid_sampling.hpp), so that
+// sum_a f_a = - sum_i F_int,i exactly: momentum is conserved.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "domain.hpp"
+#include "fluid_particles.hpp"
+#include "kernel.hpp"
+#include "sph_solid_pairs.hpp"
+#include "sph_solid_sampling.hpp"
+
+namespace laden::coupling {
+
+void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
+                         std::span<const Vec3> solids, std::span<const SolidSample> samples,
+                         std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force);
+
+}  // namespace laden::coupling
