@@ -10,7 +10,7 @@ namespace {
 
 void remove_mean(std::vector<double>& v) {
   const double mean = deterministic_sum(v.size(), [&](std::size_t i) { return v[i]; }) / double(v.size());
-#pragma omp parallel for schedule(static) if (v.size() > 20000)
+#pragma omp parallel for schedule(static) if (v.size() > parallel_threshold)
   for (std::size_t i = 0; i < v.size(); ++i) v[i] -= mean;
 }
 
@@ -57,7 +57,7 @@ SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::ve
   A.apply(x, q_);
   const double norm_factor =
       control.norm_factor > 0.0 ? control.norm_factor : residual_norm_factor(A, rhs_, x, q_);
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) r_[i] = rhs_[i] - q_[i];
 
   SolveReport report;
@@ -77,7 +77,7 @@ SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::ve
     const double pq = deterministic_sum(n, [&](std::size_t i) { return p_[i] * q_[i]; });
     if (!(pq > 0.0)) break;  // breakdown: residual already at round-off
     const double alpha = rz / pq;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) {
       x[i] += alpha * p_[i];
       r_[i] -= alpha * q_[i];
@@ -95,7 +95,7 @@ SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::ve
     const double rz_next = deterministic_sum(n, [&](std::size_t i) { return r_[i] * z_[i]; });
     const double beta = rz_next / rz;
     rz = rz_next;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
   }
   if (singular_) remove_mean(x);
@@ -109,7 +109,7 @@ void JacobiPreconditioner::setup(const StencilMatrix& A) {
 
 void JacobiPreconditioner::apply(const std::vector<double>& r, std::vector<double>& z) {
   const std::size_t n = r.size();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) z[i] = r[i] * inverse_diag_[i];
 }
 

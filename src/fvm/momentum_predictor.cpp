@@ -6,6 +6,7 @@
 // Walls enter through ghost values (no-slip: u_ghost = 2 u_wall - u).
 #include <fmt/format.h>
 
+#include "parallel.hpp"
 #include "boundary_conditions.hpp"
 #include "errors.hpp"
 #include "fvm_workspace.hpp"
@@ -19,7 +20,7 @@ void FvmSolver::compute_mass_fluxes() {
     const auto& u = state_.velocity[b];
     auto& m = work_->mass_flux[b];
     const std::size_t n = grid_.padded_size();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (std::size_t q = s; q < n; ++q) m[q] = 0.5 * (eps[q - s] + eps[q]) * u[q];
   }
 }
@@ -50,7 +51,7 @@ void FvmSolver::assemble_momentum(int a, double dt) {
   const FaceKind lo_a = grid_.face(a, 0).kind, hi_a = grid_.face(a, 1).kind;
   std::vector<double> base_diag(layout.count());
 
-#pragma omp parallel for schedule(static) if (layout.count() > 20000)
+#pragma omp parallel for schedule(static) if (layout.count() > parallel_threshold)
   for (int k = 0; k < layout.dims[2]; ++k) {
     for (int j = 0; j < layout.dims[1]; ++j) {
       for (int i = 0; i < layout.dims[0]; ++i) {
@@ -120,7 +121,7 @@ void FvmSolver::assemble_momentum(int a, double dt) {
   }
   // Diagonal: the local part plus every coupling of the row (both sides).
   const auto& d = layout.dims;
-#pragma omp parallel for schedule(static) if (layout.count() > 20000)
+#pragma omp parallel for schedule(static) if (layout.count() > parallel_threshold)
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) {

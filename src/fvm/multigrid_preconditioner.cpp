@@ -91,7 +91,7 @@ void MultigridPreconditioner::apply(const std::vector<double>& r, std::vector<do
 void MultigridPreconditioner::residual(Level& L) {
   L.A.apply(L.x, L.r);
   const std::size_t n = L.r.size();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t c = 0; c < n; ++c) L.r[c] = L.b[c] - L.r[c];
 }
 
@@ -109,7 +109,7 @@ void MultigridPreconditioner::smooth(Level& L, bool forward) {
   for (int s = 0; s < sweeps_; ++s) {
     for (int pass = 0; pass < 2; ++pass) {
       const int colour = forward ? pass : 1 - pass;
-#pragma omp parallel for schedule(static) if (A.size() > 20000)
+#pragma omp parallel for schedule(static) if (A.size() > parallel_threshold)
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j) {
           const std::size_t base = A.id(0, j, k);
@@ -143,7 +143,7 @@ void MultigridPreconditioner::cycle(std::size_t level) {
   for (std::size_t f = 0; f < L.r.size(); ++f) C.b[L.parent[f]] += L.r[f];
   cycle(level + 1);
   const std::size_t n = L.x.size();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t f = 0; f < n; ++f) L.x[f] += C.x[L.parent[f]];
   smooth(L, false);
 }

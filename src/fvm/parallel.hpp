@@ -10,12 +10,15 @@
 namespace laden::fvm {
 
 inline constexpr int reduction_blocks = 64;
+// Loops over fewer items run on one thread: below this a parallel region costs
+// more than it saves, and far more when the cores are shared.
+inline constexpr std::size_t parallel_threshold = 50000;
 
 template <class F>
 double deterministic_sum(std::size_t n, F&& term) {
   std::array<double, reduction_blocks> partial{};
   const std::size_t block = (n + reduction_blocks - 1) / reduction_blocks;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int b = 0; b < reduction_blocks; ++b) {
     const std::size_t begin = b * block, end = std::min(n, begin + block);
     double s = 0.0;
@@ -31,7 +34,7 @@ template <class F>
 double deterministic_max(std::size_t n, F&& term) {
   std::array<double, reduction_blocks> partial{};
   const std::size_t block = (n + reduction_blocks - 1) / reduction_blocks;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int b = 0; b < reduction_blocks; ++b) {
     const std::size_t begin = b * block, end = std::min(n, begin + block);
     double m = 0.0;

@@ -90,7 +90,7 @@ void FvmSolver::project(double dt) {
   const auto& us = w.velocity_star;
   w.pressure_rhs.resize(grid_.cell_count());
   w.pressure_solution.assign(grid_.cell_count(), 0.0);
-#pragma omp parallel for schedule(static) if (grid_.cell_count() > 20000)
+#pragma omp parallel for schedule(static) if (grid_.cell_count() > parallel_threshold)
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
@@ -140,7 +140,7 @@ void FvmSolver::project(double dt) {
     const auto& beta = w.face_coefficient[a];
     u = us[a];
     const int last = periodic[a] ? n[a] - 1 : n[a];
-#pragma omp parallel for schedule(static) if (grid_.cell_count() > 20000)
+#pragma omp parallel for schedule(static) if (grid_.cell_count() > parallel_threshold)
     for (int k = 0; k < n[2] + (a == 2 ? 1 : 0); ++k)
       for (int j = 0; j < n[1] + (a == 1 ? 1 : 0); ++j)
         for (int i = 0; i < n[0] + (a == 0 ? 1 : 0); ++i) {

@@ -1,5 +1,7 @@
 #include "stencil_matrix.hpp"
 
+#include "parallel.hpp"
+
 #include <cmath>
 
 namespace laden::fvm {
@@ -14,7 +16,7 @@ void StencilMatrix::resize(std::array<int, 3> dims, std::array<bool, 3> wrap) {
 void StencilMatrix::apply(const std::vector<double>& x, std::vector<double>& y) const {
   const int nx = n[0], ny = n[1], nz = n[2];
   const std::size_t sy = nx, sz = std::size_t(nx) * ny;
-#pragma omp parallel for schedule(static) if (size() > 20000)
+#pragma omp parallel for schedule(static) if (size() > parallel_threshold)
   for (int k = 0; k < nz; ++k) {
     const int km = k > 0 ? k - 1 : (periodic[2] ? nz - 1 : -1);
     const int kp = k < nz - 1 ? k + 1 : (periodic[2] ? 0 : -1);
