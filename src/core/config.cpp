@@ -340,13 +340,14 @@ std::string Config::where(const std::string& path) const {
 }
 
 void Config::fail(const std::string& path, const std::string& expected) const {
-  std::string value = "(not set)";
-  if (auto it = values_.find(path); it != values_.end()) {
-    value = to_string(it->second.value);
-  } else if (const KeySpec* spec = schema_->find(spec_prefix_ + path)) {
-    value = to_string(spec->default_value) + " (default)";
-  }
-  throw InputError(fmt::format("{}: key '{}' = {}: expected {}", where(path), full_path(path), value, expected));
+  if (auto it = values_.find(path); it != values_.end())
+    throw InputError(fmt::format("{}: key '{}' = {}: expected {}", where(path), full_path(path),
+                                 to_string(it->second.value), expected));
+  const KeySpec* spec = schema_->find(spec_prefix_ + path);
+  if (!spec || std::holds_alternative<std::monostate>(spec->default_value))
+    throw InputError(fmt::format("{}: key '{}' is not set: expected {}", source_, full_path(path), expected));
+  throw InputError(fmt::format("{}: key '{}' = {} (its default): expected {}", source_, full_path(path),
+                               to_string(spec->default_value), expected));
 }
 
 namespace {
