@@ -18,6 +18,10 @@ void declare_sph_keys(Schema& schema) {
   schema.real("sph.eos_gamma", 7.0, "exponent gamma of the Tait equation of state (eq:state)").positive();
   schema.real("sph.viscosity_delta", 0.1, "delta / h in the Morris viscous term of eq:momentum-SPH").positive();
 
+  schema.real("sph.density_diffusion", 0.0,
+              "delta of delta-SPH density diffusion (Molteni & Colagrossi 2009, hydrostatic part removed); "
+              "0: off, as in the paper; DualSPHysics uses 0.1")
+      .non_negative();
   schema.real("sph.dt.cfl", 0.25, "CFL coefficient: dt <= C h / (c + max|u|)").positive();
   schema.real("sph.dt.viscous", 0.125, "viscous coefficient: dt <= C h^2 / nu").positive();
   schema.real("sph.dt.force", 0.25, "force coefficient: dt <= C sqrt(h / max|a|)").positive();

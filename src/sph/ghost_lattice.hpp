@@ -3,22 +3,34 @@
 // wall gets its own ghost particles, filling the part of its support behind
 // the wall. The ghosts are not stored; their contributions are summed directly.
 //
-// Construction (docs/sph.md): the ghosts of a are the points of a lattice of
-// spacing dx anchored at a and aligned with the wall's tangent frame
-// (t1, n, t2), r_k = r_a + dx (i t1 + j n + k t2), that lie behind the wall
-// (d_a + j dx < 0) and inside the support (|r_k - r_a| < support). A ghost
-// carries volume dx^D, the density and fluid fraction of a, and the pressure
-// of a extrapolated hydrostatically along the normal,
-//   p_k = p_a + rho_a (g . n) (n . (r_k - r_a)),
-// so a fluid at rest on a wall is in equilibrium. Its velocity relative to a
+// Construction (docs/sph.md): the ghosts of a lie on a lattice of spacing dx
+// aligned with the wall's tangent frame (t1, n, t2), anchored at a along the
+// wall and at the wall along the normal:
+//   r_k = r_a - (d_a + (m + 1/2) dx) n + dx (i t1 + k t2),   m = 0, 1, ...
+// keeping the points inside the support, |r_k - r_a| < support. A particle
+// half a spacing from the wall sees its mirror lattice. Anchoring the layers
+// at the wall (not at the particle) keeps the ghost set continuous in d_a: a
+// lattice anchored at the particle gains a whole layer just behind the wall
+// each time d_a crosses a multiple of dx, and the jump in force pumps energy
+// into particles that move normal to the wall. A ghost carries volume dx^D,
+// the density and fluid fraction of a, and the pressure of a extrapolated
+// along the normal as the wall's momentum balance demands (Adami et al. 2012)
+// and along the wall with the pressure gradient of the fluid at a,
+//   p_k = p_a + rho_a (g . n) (n . (r_k - r_a)) + (grad p_a)_t . (r_k - r_a),
+// so a fluid at rest is in equilibrium on floors and side walls alike, while
+// a body force balanced by viscosity (Poiseuille) leaves the ghosts' pressure
+// flat. (grad p_a)_t comes from a renormalised kernel gradient over the fluid
+// neighbours of a. Its velocity relative to a
 // is eq:bound-vel-visco in the viscous term and eq:bound-vel-cont in the
-// continuity equation, with d_k = -(d_a + j dx) and d_a kept above a small
-// floor against the division. Because the offsets are fixed, W and grad W of
-// every ghost are tabulated once.
+// continuity equation, with d_k = (m + 1/2) dx and d_a kept above a small
+// floor against the division.
 //
 // Near several walls (a corner), a ghost behind an earlier wall of the
 // particle's contact list belongs to that wall and is skipped for the later
-// ones, so the corner is filled once.
+// ones, so the corner is filled once. Along the normal of another wall at
+// right angles the lattice is anchored at that wall as well (points half a
+// spacing off it), so no lattice point ever sits on a wall plane and the
+// ghost set stays continuous as the particle moves along the corner.
 #pragma once
 #include <vector>
 
@@ -27,10 +39,9 @@
 
 namespace laden::sph {
 
-struct GhostOffset {
-  double i, j, k;      // lattice coordinates in the wall frame (t1, n, t2), times dx
-  double gradient;     // F(r) = W'(r)/r, grad_a W_ak = F (r_a - r_k)
-  double viscous;      // F r^2 / (r^2 + delta^2), the Morris factor of eq:momentum-SPH
+struct TangentialOffset {
+  double i, k;      // along t1 and t2, m
+  double squared;   // i^2 + k^2
 };
 
 class GhostLattice {
@@ -41,16 +52,17 @@ class GhostLattice {
   double spacing() const { return dx_; }
   double ghost_volume() const { return volume_; }
   int dimension() const { return dimension_; }
-  // Offsets of the layer j = -(m + 1) are [layer_start(m), layer_start(m + 1)).
-  std::size_t layers() const { return layer_start_.size() - 1; }
-  std::size_t layer_start(std::size_t m) const { return layer_start_[std::min(m, layers())]; }
-  const std::vector<GhostOffset>& offsets() const { return offsets_; }
+  double support() const { return support_; }
+  double delta2() const { return delta2_; }
+  const Kernel& kernel() const { return kernel_; }
+  // Offsets within the support along the wall, by increasing distance.
+  const std::vector<TangentialOffset>& offsets() const { return offsets_; }
 
  private:
-  double dx_, volume_;
+  Kernel kernel_;
+  double dx_, volume_, support_, delta2_;
   int dimension_;
-  std::vector<GhostOffset> offsets_;       // sorted by layer, j = -1 first
-  std::vector<std::size_t> layer_start_;
+  std::vector<TangentialOffset> offsets_;
 };
 
 // Orthonormal tangents of a wall normal; in 2D t2 is zero (x-y plane).
@@ -60,6 +72,7 @@ struct GhostParticleState {
   Vec3 velocity;
   double density;   // superficial, rho_bar_a
   double pressure;
+  Vec3 pressure_gradient;  // of the fluid at a; only its tangential part is used
 };
 
 struct GhostPhysics {
@@ -74,9 +87,10 @@ struct GhostRates {
 };
 
 // Adds the ghosts of one particle for one wall. earlier: tangent planes of
-// the walls listed before this one for the same particle (corner ownership).
+// the walls listed before this one for the same particle (corner ownership);
+// others: the tangent planes of all its other walls (corner anchoring).
 void add_wall_ghosts(const GhostLattice& lattice, const GhostParticleState& a, const TangentPlane& plane,
                      const WallSurface& wall, const TangentPlane* earlier, int earlier_count,
-                     const GhostPhysics& physics, GhostRates& rates);
+                     const TangentPlane* others, int other_count, const GhostPhysics& physics, GhostRates& rates);
 
 }  // namespace laden::sph

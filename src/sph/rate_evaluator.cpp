@@ -3,13 +3,15 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 
 namespace laden::sph {
 
 RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters)
     : kernel_(kernel), domain_(domain), parameters_(parameters) {}
 
-template <class K>
+template <bool with_diffusion, class K>
 void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::size_t n) {
   const int threads = omp_get_max_threads();
   thread_rates_.resize(threads);
@@ -33,6 +35,9 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
   const bool periodic = domain_.periodic[0] || domain_.periodic[1] || domain_.periodic[2];
   const std::uint32_t* partner = list.partner_indices().data();
   const PairInput* in = inputs_.data();
+  const double c = parameters_.eos.sound_speed;
+  const DensityDiffusion diffusion{2.0 * parameters_.density_diffusion * h * c,
+                                   parameters_.eos.reference_density / (c * c) * parameters_.gravity};
 
 #pragma omp parallel num_threads(threads)
   {
@@ -55,7 +60,7 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
         const double r2 = norm2(d);
         if (r2 >= support2) continue;
         const double F = kernel.gradient_over_r(std::sqrt(r2));
-        add_pair(pa, pb, d, r2, F, nu, delta2, rate_a, rates[b]);
+        add_pair<with_diffusion>(pa, pb, d, r2, F, nu, delta2, diffusion, rate_a, rates[b]);
       }
       rates[a] = rate_a;
     }
@@ -75,26 +80,78 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
   }
 }
 
+namespace {
+
+// Solves M g = G for the symmetric positive matrix M (upper triangle
+// m00 m01 m02 m11 m12 m22); zero when M is singular (too few neighbours).
+Vec3 solve_symmetric(const double m[6], const Vec3& G, int dimension) {
+  if (dimension == 2) {
+    const double det = m[0] * m[3] - m[1] * m[1];
+    if (!(std::abs(det) > 1e-12 * (m[0] * m[3]))) return Vec3{};
+    return Vec3{(m[3] * G.x - m[1] * G.y) / det, (m[0] * G.y - m[1] * G.x) / det, 0.0};
+  }
+  const double a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5];
+  const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
+  const double det = a * c00 + b * c01 + c * c02;
+  if (!(std::abs(det) > 1e-12 * a * d * f)) return Vec3{};
+  const double c11 = a * f - c * c, c12 = b * c - a * e, c22 = a * d - b * b;
+  return Vec3{(c00 * G.x + c01 * G.y + c02 * G.z) / det, (c01 * G.x + c11 * G.y + c12 * G.z) / det,
+              (c02 * G.x + c12 * G.y + c22 * G.z) / det};
+}
+
+// Renormalised kernel estimate of grad p at a from its fluid neighbours,
+// first-order consistent in a truncated support (Randles & Libersky 1996).
+template <class K>
+Vec3 pressure_gradient(const K& kernel, const FluidParticles& p, std::size_t a, std::span<const std::uint32_t> partners,
+                       const Domain& domain, int dimension) {
+  const double support2 = kernel.support() * kernel.support();
+  double m[6] = {0, 0, 0, 0, 0, 0};
+  Vec3 G;
+  for (const std::uint32_t b : partners) {
+    const Vec3 d = domain.minimum_image(p.position[b] - p.position[a]);  // r_b - r_a
+    const double r2 = norm2(d);
+    if (r2 >= support2) continue;
+    const double w = -p.volume(b) * kernel.gradient_over_r(std::sqrt(r2));  // > 0
+    G += (w * (p.pressure[b] - p.pressure[a])) * d;
+    m[0] += w * d.x * d.x;
+    m[1] += w * d.x * d.y;
+    m[2] += w * d.x * d.z;
+    m[3] += w * d.y * d.y;
+    m[4] += w * d.y * d.z;
+    m[5] += w * d.z * d.z;
+  }
+  return solve_symmetric(m, G, dimension);
+}
+
+}  // namespace
+
 void RateEvaluator::wall_loop(FluidParticles& p, const NeighbourList& list, const std::vector<WallSurface>& walls,
                               const GhostLattice& lattice) {
   const auto& contacts = list.wall_contacts();
-  const std::size_t count = contacts.size();
+  const auto& particles = list.wall_particles();
+  const std::size_t count = particles.size();
   const GhostPhysics physics{parameters_.kinematic_viscosity, parameters_.gravity, parameters_.wall_min_distance};
   auto& total = thread_rates_[0];
-  // Contacts are sorted by particle; a particle's contacts go to one thread.
-#pragma omp parallel for schedule(static)
-  for (std::size_t c = 0; c < count; ++c) {
-    if (c > 0 && contacts[c - 1].particle == contacts[c].particle) continue;
-    const std::uint32_t a = contacts[c].particle;
-    const GhostParticleState state{p.velocity[a], p.density[a], p.pressure[a]};
-    TangentPlane planes[8];
-    int listed = 0;
+  // Each particle with wall contacts is handled by one thread.
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t q = 0; q < count; ++q) {
+    const std::uint32_t a = particles[q];
+    const Vec3 gradient = std::visit(
+        [&](const auto& k) { return pressure_gradient(k, p, a, list.full_partners(q), domain_, domain_.dimension); },
+        kernel_);
+    const GhostParticleState state{p.velocity[a], p.density[a], p.pressure[a], gradient};
+    constexpr int max_planes = 8;
+    TangentPlane planes[max_planes], others[max_planes];
+    const std::size_t first = list.contact_start(q);
+    const int listed = static_cast<int>(std::min<std::size_t>(list.contact_start(q + 1) - first, max_planes));
+    for (int e = 0; e < listed; ++e) planes[e] = walls[contacts[first + e].wall].tangent_plane(p.position[a], domain_);
     GhostRates rates;
-    for (std::size_t e = c; e < count && contacts[e].particle == a; ++e) {
-      const WallSurface& wall = walls[contacts[e].wall];
-      const TangentPlane plane = wall.tangent_plane(p.position[a], domain_);
-      add_wall_ghosts(lattice, state, plane, wall, planes, listed, physics, rates);
-      if (listed < 8) planes[listed++] = plane;
+    for (int e = 0; e < listed; ++e) {
+      int other_count = 0;
+      for (int o = 0; o < listed; ++o)
+        if (o != e) others[other_count++] = planes[o];
+      add_wall_ghosts(lattice, state, planes[e], walls[contacts[first + e].wall], planes, e, others, other_count,
+                      physics, rates);
     }
     total[a].acceleration += rates.acceleration;
     total[a].density_rate += rates.density_rate;
@@ -110,9 +167,16 @@ void RateEvaluator::evaluate(FluidParticles& p, const NeighbourList& list, const
   for (std::size_t a = 0; a < n; ++a) {
     const double rho = p.density[a];
     p.pressure[a] = eos.pressure(rho, p.fluid_fraction[a]);  // eq:state
-    inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], 0.0};
+    inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho};
   }
-  std::visit([&](const auto& k) { pair_loop(k, list, n); }, kernel_);
+  std::visit(
+      [&](const auto& k) {
+        if (parameters_.density_diffusion > 0.0)
+          pair_loop<true>(k, list, n);
+        else
+          pair_loop<false>(k, list, n);
+      },
+      kernel_);
   wall_loop(p, list, walls, lattice);
   const auto& total = thread_rates_[0];
   const Vec3 g = parameters_.gravity;

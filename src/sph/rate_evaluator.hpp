@@ -23,6 +23,7 @@ struct RateParameters {
   double delta_ratio = 0.1;  // delta / h, eq:momentum-SPH
   Vec3 gravity;
   double wall_min_distance = 0.0;  // floor of d_a in the ghost velocity factor, m
+  double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
 };
 
 class RateEvaluator {
@@ -35,7 +36,7 @@ class RateEvaluator {
   const Kernel& kernel() const { return kernel_; }
 
  private:
-  template <class K>
+  template <bool with_diffusion, class K>
   void pair_loop(const K& kernel, const NeighbourList& list, std::size_t n);
   void wall_loop(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
                  const GhostLattice& lattice);
