@@ -20,13 +20,11 @@ double l1_norm(const std::vector<double>& v) {
   return deterministic_sum(v.size(), [&](std::size_t i) { return std::abs(v[i]); });
 }
 
-double residual_norm_factor(const StencilMatrix& A, const std::vector<double>& b,
+double residual_norm_factor(const std::vector<double>& row_sum, const std::vector<double>& b,
                             const std::vector<double>& x, const std::vector<double>& Ax) {
   const std::size_t n = b.size();
   const double xbar = deterministic_sum(n, [&](std::size_t i) { return x[i]; }) / double(n);
   // A xbar = xbar * row sum; the row sum is the Dirichlet part of the diagonal.
-  std::vector<double> ones(n, 1.0), row_sum(n);
-  A.apply(ones, row_sum);
   return deterministic_sum(n, [&](std::size_t i) {
            const double axbar = xbar * row_sum[i];
            return std::abs(Ax[i] - axbar) + std::abs(b[i] - axbar);
@@ -36,13 +34,15 @@ double residual_norm_factor(const StencilMatrix& A, const std::vector<double>& b
 void ConjugateGradientSolver::setup(const StencilMatrix& A) {
   A_ = &A;
   singular_ = A.singular();
+  A.row_sums(row_sum_);
   preconditioner_->setup(A);
   const std::size_t n = A.size();
-  r_.assign(n, 0.0);
-  z_.assign(n, 0.0);
-  p_.assign(n, 0.0);
-  q_.assign(n, 0.0);
-  rhs_.assign(n, 0.0);
+  // Overwritten before use: resize only (no clearing pass each setup).
+  r_.resize(n);
+  z_.resize(n);
+  p_.resize(n);
+  q_.resize(n);
+  rhs_.resize(n);
 }
 
 SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::vector<double>& x,
@@ -56,7 +56,7 @@ SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::ve
   }
   A.apply(x, q_);
   const double norm_factor =
-      control.norm_factor > 0.0 ? control.norm_factor : residual_norm_factor(A, rhs_, x, q_);
+      control.norm_factor > 0.0 ? control.norm_factor : residual_norm_factor(row_sum_, rhs_, x, q_);
 #pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) r_[i] = rhs_[i] - q_[i];
 
@@ -77,13 +77,13 @@ SolveReport ConjugateGradientSolver::solve(const std::vector<double>& b, std::ve
     const double pq = deterministic_sum(n, [&](std::size_t i) { return p_[i] * q_[i]; });
     if (!(pq > 0.0)) break;  // breakdown: residual already at round-off
     const double alpha = rz / pq;
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * p_[i];
-      r_[i] -= alpha * q_[i];
-    }
+    residual = deterministic_for_sum(n, [&](std::size_t i) {
+                 x[i] += alpha * p_[i];
+                 r_[i] -= alpha * q_[i];
+                 return std::abs(r_[i]);
+               }) /
+               norm_factor;
     report.iterations = it;
-    residual = l1_norm(r_) / norm_factor;
     report.final_residual = residual;
     if (!std::isfinite(residual)) break;
     if (residual <= control.tolerance) {

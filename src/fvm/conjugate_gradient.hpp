@@ -21,7 +21,7 @@ class ConjugateGradientSolver final : public LinearSolver {
   std::unique_ptr<Preconditioner> preconditioner_;
   const StencilMatrix* A_ = nullptr;
   bool singular_ = false;
-  std::vector<double> r_, z_, p_, q_, rhs_;
+  std::vector<double> r_, z_, p_, q_, rhs_, row_sum_;
 };
 
 }  // namespace laden::fvm

@@ -20,6 +20,7 @@ EigenConjugateGradientSolver::~EigenConjugateGradientSolver() = default;
 void EigenConjugateGradientSolver::setup(const StencilMatrix& A) {
   A_ = &A;
   singular_ = A.singular();
+  A.row_sums(row_sum_);
   impl_ = std::make_unique<Impl>();
   impl_->matrix = A.to_sparse();
   if (ichol_) impl_->ichol.compute(impl_->matrix);
@@ -38,7 +39,7 @@ SolveReport EigenConjugateGradientSolver::solve(const std::vector<double>& b, st
   std::vector<double> rhs_copy(rhs.data(), rhs.data() + n), Ax(b.size());
   A_->apply(x, Ax);
   const double factor =
-      control.norm_factor > 0.0 ? control.norm_factor : residual_norm_factor(*A_, rhs_copy, x, Ax);
+      control.norm_factor > 0.0 ? control.norm_factor : residual_norm_factor(row_sum_, rhs_copy, x, Ax);
   auto normalised = [&] {
     A_->apply(x, Ax);
     double s = 0.0;

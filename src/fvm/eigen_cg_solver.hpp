@@ -21,6 +21,7 @@ class EigenConjugateGradientSolver final : public LinearSolver {
   bool ichol_;
   const StencilMatrix* A_ = nullptr;
   bool singular_ = false;
+  std::vector<double> row_sum_;
   std::unique_ptr<Impl> impl_;
 };
 

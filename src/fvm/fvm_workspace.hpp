@@ -26,6 +26,8 @@ struct FvmSolver::Workspace {
   std::unique_ptr<LinearSolver> pressure_solver;
   std::vector<double> pressure_rhs, pressure_solution;  // compact
   std::vector<double> pressure_increment;               // padded, (dt / rho) phi
+  std::vector<double> pressure_row_sum, full_pressure, full_pressure_image, full_pressure_rhs;
+  std::vector<double> momentum_base_diag;
   std::array<std::vector<double>, 3> face_coefficient;  // padded beta_f = eps_f / (1 + dt K_f / (rho eps_f))
   double matrix_dt = -1.0;
   std::uint64_t matrix_source_version = 0, matrix_fraction_version = 0;

@@ -48,7 +48,8 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name);
 std::vector<std::string> linear_solver_names();
 
 // Normalisation factor of the residual (see above) and the residual itself.
-double residual_norm_factor(const StencilMatrix& A, const std::vector<double>& b,
+// row_sum: StencilMatrix::row_sums of A.
+double residual_norm_factor(const std::vector<double>& row_sum, const std::vector<double>& b,
                             const std::vector<double>& x, const std::vector<double>& Ax);
 double l1_norm(const std::vector<double>& v);
 

@@ -49,7 +49,8 @@ void FvmSolver::assemble_momentum(int a, double dt) {
   const int na = grid_.n(a);
   const bool bounded_a = !grid_.periodic(a);
   const FaceKind lo_a = grid_.face(a, 0).kind, hi_a = grid_.face(a, 1).kind;
-  std::vector<double> base_diag(layout.count());
+  std::vector<double>& base_diag = w.momentum_base_diag;
+  base_diag.resize(layout.count());
 
 #pragma omp parallel for schedule(static) if (layout.count() > parallel_threshold)
   for (int k = 0; k < layout.dims[2]; ++k) {

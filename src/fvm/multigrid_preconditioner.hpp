@@ -16,7 +16,7 @@ namespace laden::fvm {
 
 class MultigridPreconditioner final : public Preconditioner {
  public:
-  explicit MultigridPreconditioner(int smoothing_sweeps = 2, std::size_t coarsest_size = 512)
+  explicit MultigridPreconditioner(int smoothing_sweeps = 2, std::size_t coarsest_size = 64)
       : sweeps_(smoothing_sweeps), coarsest_size_(coarsest_size) {}
   void setup(const StencilMatrix& A) override;
   void apply(const std::vector<double>& r, std::vector<double>& z) override;

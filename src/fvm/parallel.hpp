@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <utility>
 
 namespace laden::fvm {
 
@@ -28,6 +29,13 @@ double deterministic_sum(std::size_t n, F&& term) {
   double total = 0.0;
   for (double s : partial) total += s;
   return total;
+}
+
+// Runs term(i) for every i (it may write element i of arrays) and returns
+// the deterministic sum of what it returns: a fused update-and-reduce pass.
+template <class F>
+double deterministic_for_sum(std::size_t n, F&& term) {
+  return deterministic_sum(n, std::forward<F>(term));
 }
 
 template <class F>

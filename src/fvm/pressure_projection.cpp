@@ -81,6 +81,7 @@ void FvmSolver::project(double dt) {
         }
     if (!w.pressure_solver) w.pressure_solver = make_linear_solver(settings_.pressure_solver);
     w.pressure_solver->setup(M);
+    M.row_sums(w.pressure_row_sum);
     w.matrix_dt = dt;
     w.matrix_source_version = w.source_version;
     w.matrix_fraction_version = w.fluid_fraction_version;
@@ -111,14 +112,17 @@ void FvmSolver::project(double dt) {
     // Normalise as OpenFOAM does for the full pressure x = (dt / rho) p^{n+1}
     // started from x0 = (dt / rho) p^n: the same system shifted by M x0.
     const StencilMatrix& M = w.pressure_matrix;
-    std::vector<double> x0(grid_.cell_count()), Mx0(grid_.cell_count()), b_full(grid_.cell_count());
+    std::vector<double>& x0 = w.full_pressure, &Mx0 = w.full_pressure_image, &b_full = w.full_pressure_rhs;
+    x0.resize(grid_.cell_count());
+    Mx0.resize(grid_.cell_count());
+    b_full.resize(grid_.cell_count());
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i)
           x0[grid_.cell_id(i, j, k)] = dt / rho * state_.pressure[grid_.at(i, j, k)];
     M.apply(x0, Mx0);
     for (std::size_t c = 0; c < b_full.size(); ++c) b_full[c] = w.pressure_rhs[c] + Mx0[c];
-    control.norm_factor = residual_norm_factor(M, b_full, x0, Mx0);
+    control.norm_factor = residual_norm_factor(w.pressure_row_sum, b_full, x0, Mx0);
   }
   report_.pressure = w.pressure_solver->solve(w.pressure_rhs, w.pressure_solution, control);
   if (!std::isfinite(report_.pressure.final_residual))

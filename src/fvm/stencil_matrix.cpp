@@ -16,6 +16,9 @@ void StencilMatrix::resize(std::array<int, 3> dims, std::array<bool, 3> wrap) {
 void StencilMatrix::apply(const std::vector<double>& x, std::vector<double>& y) const {
   const int nx = n[0], ny = n[1], nz = n[2];
   const std::size_t sy = nx, sz = std::size_t(nx) * ny;
+  const double* cx = coupling[0].data();
+  const double* cy = coupling[1].data();
+  const double* cz = coupling[2].data();
 #pragma omp parallel for schedule(static) if (size() > parallel_threshold)
   for (int k = 0; k < nz; ++k) {
     const int km = k > 0 ? k - 1 : (periodic[2] ? nz - 1 : -1);
@@ -24,27 +27,40 @@ void StencilMatrix::apply(const std::vector<double>& x, std::vector<double>& y) 
       const int jm = j > 0 ? j - 1 : (periodic[1] ? ny - 1 : -1);
       const int jp = j < ny - 1 ? j + 1 : (periodic[1] ? 0 : -1);
       const std::size_t row = k * sz + j * sy;
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = row + i;
-        double s = diag[c] * x[c];
-        // x neighbours
-        if (i + 1 < nx) s -= coupling[0][c] * x[c + 1];
-        else if (periodic[0]) s -= coupling[0][c] * x[row];
-        if (i > 0) s -= coupling[0][c - 1] * x[c - 1];
-        else if (periodic[0]) s -= coupling[0][row + nx - 1] * x[row + nx - 1];
-        // y neighbours
-        if (jp >= 0) s -= coupling[1][c] * x[k * sz + jp * sy + i];
-        if (jm >= 0) {
-          const std::size_t m = k * sz + jm * sy + i;
-          s -= coupling[1][m] * x[m];
-        }
-        // z neighbours
-        if (kp >= 0) s -= coupling[2][c] * x[kp * sz + j * sy + i];
-        if (km >= 0) {
-          const std::size_t m = km * sz + j * sy + i;
-          s -= coupling[2][m] * x[m];
-        }
-        y[c] = s;
+      const double* xr = x.data() + row;
+      double* yr = y.data() + row;
+      const double* d = diag.data() + row;
+      const double* c = cx + row;
+      // Diagonal and x neighbours: interior cells first, then the two ends.
+      for (int i = 1; i + 1 < nx; ++i) yr[i] = d[i] * xr[i] - c[i] * xr[i + 1] - c[i - 1] * xr[i - 1];
+      if (nx == 1) {
+        yr[0] = d[0] * xr[0] - (periodic[0] ? 2.0 * c[0] * xr[0] : 0.0);
+      } else {
+        yr[0] = d[0] * xr[0] - c[0] * xr[1] - (periodic[0] ? c[nx - 1] * xr[nx - 1] : 0.0);
+        yr[nx - 1] = d[nx - 1] * xr[nx - 1] - c[nx - 2] * xr[nx - 2] - (periodic[0] ? c[nx - 1] * xr[0] : 0.0);
+      }
+      // y and z neighbours, one whole row at a time.
+      if (jp >= 0) {
+        const double* cc = cy + row;
+        const double* xn = x.data() + k * sz + jp * sy;
+        for (int i = 0; i < nx; ++i) yr[i] -= cc[i] * xn[i];
+      }
+      if (jm >= 0) {
+        const std::size_t m = k * sz + jm * sy;
+        const double* cc = cy + m;
+        const double* xn = x.data() + m;
+        for (int i = 0; i < nx; ++i) yr[i] -= cc[i] * xn[i];
+      }
+      if (kp >= 0) {
+        const double* cc = cz + row;
+        const double* xn = x.data() + kp * sz + j * sy;
+        for (int i = 0; i < nx; ++i) yr[i] -= cc[i] * xn[i];
+      }
+      if (km >= 0) {
+        const std::size_t m = km * sz + j * sy;
+        const double* cc = cz + m;
+        const double* xn = x.data() + m;
+        for (int i = 0; i < nx; ++i) yr[i] -= cc[i] * xn[i];
       }
     }
   }
@@ -63,6 +79,25 @@ bool StencilMatrix::singular() const {
         if (diag[c] - off > 1e-12 * std::abs(diag[c])) return false;
       }
   return true;
+}
+
+void StencilMatrix::row_sums(std::vector<double>& out) const {
+  // A 1 = diag - couplings on both sides; computed without a temporary.
+  out = diag;
+  const int nx = n[0], ny = n[1], nz = n[2];
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t c = id(i, j, k);
+        const int nb[3] = {i + 1 < nx ? int(id(i + 1, j, k)) : (periodic[0] ? int(id(0, j, k)) : -1),
+                           j + 1 < ny ? int(id(i, j + 1, k)) : (periodic[1] ? int(id(i, 0, k)) : -1),
+                           k + 1 < nz ? int(id(i, j, k + 1)) : (periodic[2] ? int(id(i, j, 0)) : -1)};
+        for (int a = 0; a < 3; ++a) {
+          if (nb[a] < 0) continue;
+          out[c] -= coupling[a][c];
+          out[nb[a]] -= coupling[a][c];
+        }
+      }
 }
 
 Eigen::SparseMatrix<double, Eigen::RowMajor> StencilMatrix::to_sparse() const {

@@ -29,6 +29,8 @@ struct StencilMatrix {
   // True when diag equals the sum of couplings everywhere (pure Neumann):
   // the constant vector is then in the null space.
   bool singular() const;
+  // (A 1)_c: the Dirichlet part of each diagonal (0 for a pure Neumann row).
+  void row_sums(std::vector<double>& out) const;
   Eigen::SparseMatrix<double, Eigen::RowMajor> to_sparse() const;
 };
 
