@@ -26,7 +26,7 @@ CubicSpline::CubicSpline(double h_, int dimension)
     : h(h_), alpha(by_dimension(dimension, 10.0 / (7.0 * pi * h_ * h_), 1.0 / (pi * h_ * h_ * h_))) {}
 
 QuinticSpline::QuinticSpline(double h_, int dimension)
-    : h(h_), alpha(by_dimension(dimension, 7.0 / (478.0 * pi * h_ * h_), 3.0 / (359.0 * pi * h_ * h_ * h_))) {}
+    : h(h_), alpha(by_dimension(dimension, 7.0 / (478.0 * pi * h_ * h_), 1.0 / (120.0 * pi * h_ * h_ * h_))) {}
 
 WendlandC2::WendlandC2(double h_, int dimension)
     : h(h_), alpha(by_dimension(dimension, 7.0 / (4.0 * pi * h_ * h_), 21.0 / (16.0 * pi * h_ * h_ * h_))) {}
