@@ -80,8 +80,11 @@ struct LinearCoulombTangential {
     if (hn != 0.0) {
       const double before = norm2(history);
       history -= hn * n;
-      const double after = norm2(history);
-      if (after > 0.0) history *= std::sqrt(before / after);
+      // Rescale unless the length changed below round-off (a steady contact).
+      if (hn * hn > 1e-15 * before) {
+        const double after = norm2(history);
+        if (after > 0.0) history *= std::sqrt(before / after);
+      }
     }
     history += vt * dt;
     const double ct = damping_ratio * cn;
@@ -96,30 +99,29 @@ struct LinearCoulombTangential {
   }
 };
 
-struct ContactResult {
-  Vec3 force;       // on i
-  Vec3 n_cross_ft;  // torque on a partner of radius R is -R * n_cross_ft
-  double normal_force = 0.0;
-};
-
 // One contact. relative_velocity = v_i - v_j (centres); spin = R_i w_i + R_j w_j;
-// mu: Coulomb coefficient of this contact; m_eff: effective mass.
+// mu: Coulomb coefficient of this contact; m_eff: effective mass. Writes the
+// force on i and n x F_t (the torque on a partner of radius R is -R n x F_t)
+// straight into their destinations, and returns the signed normal force.
 template <class Normal, class Damping, class Tangential>
-inline ContactResult evaluate_contact(const Normal& normal, const Damping& damping, const Tangential& tangential,
-                                      const Vec3& n, double overlap, const Vec3& relative_velocity,
-                                      const Vec3& spin, double m_eff, double mu, double dt, Vec3& history) {
-  ContactResult r;
+[[gnu::always_inline]] inline double evaluate_contact(const Normal& normal, const Damping& damping,
+                                                      const Tangential& tangential, const Vec3& n, double overlap,
+                                                      const Vec3& relative_velocity, const Vec3& spin, double m_eff,
+                                                      double mu, double dt, Vec3& history, Vec3& force,
+                                                      Vec3& n_cross_ft) {
   const double vn = dot(relative_velocity, n);
   const double cn = damping.coefficient(normal.stiffness(), m_eff);
-  r.normal_force = normal.force(overlap) - cn * vn;
-  r.force = r.normal_force * n;
+  const double fn = normal.force(overlap) - cn * vn;
   if constexpr (Tangential::has_history) {
     const Vec3 vt = relative_velocity - vn * n - cross(spin, n);
-    const Vec3 ft = tangential.force(n, vt, cn, r.normal_force, mu, dt, history);
-    r.force += ft;
-    r.n_cross_ft = cross(n, ft);
+    const Vec3 ft = tangential.force(n, vt, cn, fn, mu, dt, history);
+    force = fn * n + ft;
+    n_cross_ft = cross(n, ft);
+  } else {
+    force = fn * n;
+    n_cross_ft = Vec3{};
   }
-  return r;
+  return fn;
 }
 
 }  // namespace laden::dem

@@ -8,6 +8,7 @@
 #include "errors.hpp"
 #include "gravity_ramp.hpp"
 #include "parallel_chunks.hpp"
+#include "periodic_box.hpp"
 
 namespace laden::dem {
 
@@ -16,7 +17,8 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
       model_(std::move(model)),
       settings_(settings),
       particles_(std::move(particles)),
-      neighbours_(domain, settings.skin) {
+      neighbours_(domain, settings.skin),
+      box_(domain) {
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("DemSolver: time_step must be > 0");
   if (!(settings_.skin >= 0.0)) throw std::invalid_argument("DemSolver: skin must be >= 0");
   for (int a = 0; a < 3; ++a) any_periodic_ = any_periodic_ || domain_.periodic[a];
@@ -59,7 +61,10 @@ int DemSolver::advance(double interval) {
   return n;
 }
 
-void DemSolver::step(double dt) {
+void DemSolver::step(double dt) { advance_step(dt, time_ + dt); }
+
+void DemSolver::advance_step(double dt, double t_end) {
+  if (!(dt > 0.0)) throw std::invalid_argument("DemSolver: a step must move time forward");
   const double half = 0.5 * dt;
   ParticleStore& p = particles_;
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
@@ -70,6 +75,7 @@ void DemSolver::step(double dt) {
   // Opening half kick and drift of free spheres; guards; largest displacement
   // since the last neighbour build.
   const auto reference = neighbours_.reference_position();
+  const PeriodicBox& box = box_;
   struct Moved {
     double max_move2 = 0.0;
     int bad = 0;
@@ -80,25 +86,25 @@ void DemSolver::step(double dt) {
         Moved m;
         for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
           if (!p.fixed[i] && p.clump[i] == no_clump) {
-            p.velocity[i] += p.force[i] * (half / p.mass[i]);
-            p.angular_velocity[i] += p.torque[i] * (half / p.moment_of_inertia[i]);
+            p.velocity[i] += p.force[i] * (half * p.inverse_mass[i]);
+            p.angular_velocity[i] += p.torque[i] * (half * p.inverse_moment_of_inertia[i]);
             Vec3 x = p.position[i] + p.velocity[i] * dt;
-            if (any_periodic_) x = domain_.wrap(x);
+            if (box.any_periodic) x = box.wrap(x);
             p.position[i] = x;
           }
           const Vec3& x = p.position[i];
-          if (!is_finite(x) || !domain_.inside(x)) m.bad = 1;
-          const Vec3 d = any_periodic_ ? domain_.minimum_image(x - reference[i]) : x - reference[i];
+          if (!box.inside(x)) m.bad = 1;  // also catches NaN (a NaN velocity shows here one step later)
+          const Vec3 d = box.any_periodic ? box.minimum_image(x - reference[i]) : x - reference[i];
           m.max_move2 = std::max(m.max_move2, norm2(d));
         }
         return m;
       },
       [](Moved a, Moved b) { return Moved{std::max(a.max_move2, b.max_move2), a.bad | b.bad}; });
-  time_ += dt;
+  time_ = t_end;
   ++steps_;
   if (moved.bad)
     for (std::size_t i = 0; i < p.owned(); ++i)
-      if (!is_finite(p.position[i]) || !domain_.inside(p.position[i])) fail_position(i);
+      if (!box_.inside(p.position[i])) fail_position(i);
 
   const double trigger = 0.5 * settings_.skin;
   if (moved.max_move2 > trigger * trigger) rebuild_neighbours();
@@ -140,7 +146,7 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
   const double* radius = p.radius.data();
   const double* inverse_mass = p.contact_inverse_mass.data();
   const double mu = settings_.friction;
-  const Domain& domain = domain_;
+  const PeriodicBox& box = box_;
   const auto n = static_cast<std::ptrdiff_t>(start.size()) - 1;
 
   for_chunks(n, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
@@ -150,7 +156,7 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
       Vec3 d = xi - x[j];
-      if constexpr (Periodic) d = domain.minimum_image(d);
+      if constexpr (Periodic) d = box.minimum_image(d);
       const double r2 = norm2(d);
       const double reach = ri + radius[j];
       if (r2 >= reach * reach) {
@@ -163,12 +169,10 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
         continue;
       }
       const double r = std::sqrt(r2);
-      const Vec3 normal_dir = r > 0.0 ? d / r : Vec3{0.0, 0.0, 1.0};
+      const Vec3 normal_dir = r > 0.0 ? d * (1.0 / r) : Vec3{0.0, 0.0, 1.0};
       const double m_eff = 1.0 / (inverse_mass[i] + inverse_mass[j]);
-      const ContactResult c = evaluate_contact(normal, damping, tangential, normal_dir, reach - r, v[i] - v[j],
-                                               ri * w[i] + radius[j] * w[j], m_eff, mu, dt_history, history[k]);
-      pair_force[k] = c.force;
-      pair_cross[k] = c.n_cross_ft;
+      evaluate_contact(normal, damping, tangential, normal_dir, reach - r, v[i] - v[j], ri * w[i] + radius[j] * w[j],
+                       m_eff, mu, dt_history, history[k], pair_force[k], pair_cross[k]);
       touching[k] = 1;
     }
   }
@@ -194,7 +198,7 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
   const std::size_t max_contacts = settings_.max_contacts;
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
   const int flags = reduce_chunks(n, 0, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-  int bad = 0;  // 1: non-finite velocity, 2: too many contacts
+  int bad = 0;  // 2: too many contacts
   for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
     const double ri = p.radius[i];
     Vec3 f = p.external_force[i] + ramped_gravity_force(g, p.volume[i], p.density[i], rho_amb, xi);
@@ -216,14 +220,14 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
         Vec3& history = wall_history_[i * walls + wi];
         const double overlap = ri - wall.signed_distance(p.position[i]);
         if (overlap <= 0.0) {
-          history = Vec3{};
+          if (history != Vec3{}) history = Vec3{};
           continue;
         }
-        const ContactResult c = evaluate_contact(normal, damping, tangential, wall.normal, overlap,
-                                                 p.velocity[i] - wall.velocity, ri * p.angular_velocity[i], m_eff,
-                                                 wall_mu_[wi], dt_history, history);
-        f += c.force;
-        t -= ri * c.n_cross_ft;
+        Vec3 wall_force, wall_cross;
+        evaluate_contact(normal, damping, tangential, wall.normal, overlap, p.velocity[i] - wall.velocity,
+                         ri * p.angular_velocity[i], m_eff, wall_mu_[wi], dt_history, history, wall_force, wall_cross);
+        f += wall_force;
+        t -= ri * wall_cross;
         ++contacts;
       }
     }
@@ -231,9 +235,8 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
     p.torque[i] = t;
     if (contacts > max_contacts) bad |= 2;
     if (half_kick > 0.0 && !p.fixed[i] && p.clump[i] == no_clump) {
-      p.velocity[i] += f * (half_kick / p.mass[i]);
-      p.angular_velocity[i] += t * (half_kick / p.moment_of_inertia[i]);
-      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) bad |= 1;
+      p.velocity[i] += f * (half_kick * p.inverse_mass[i]);
+      p.angular_velocity[i] += t * (half_kick * p.inverse_moment_of_inertia[i]);
     }
   }
   return bad;
@@ -241,9 +244,6 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
   if (flags & 2)
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (contacts_of(i) > max_contacts) fail_contacts(i);
-  if (flags & 1)
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (!is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i])) fail_velocity(i);
 }
 
 std::size_t DemSolver::contacts_of(std::size_t i) const {
@@ -288,6 +288,7 @@ void DemSolver::fail_position(std::size_t i) const {
   const Vec3& x = particles_.position[i];
   const Vec3& lo = domain_.lo;
   const Vec3& hi = domain_.hi;
+  if (!is_finite(particles_.velocity[i]) || !is_finite(particles_.angular_velocity[i])) fail_velocity(i);
   if (!is_finite(x))
     throw NumericalError(fmt::format("t = {:.9g} s: sphere {} has a non-finite position ({}, {}, {}); expected "
                                      "finite values (reduce dem.time_step?)",

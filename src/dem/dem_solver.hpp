@@ -20,6 +20,7 @@
 #include "domain.hpp"
 #include "neighbour_list.hpp"
 #include "particle_store.hpp"
+#include "periodic_box.hpp"
 
 namespace laden::dem {
 
@@ -51,6 +52,9 @@ class DemSolver {
   // leaving the domain or too many contacts per sphere.
   void step(double dt);
   void step() { step(settings_.time_step); }
+  // One step that ends exactly at time t (> time()); drivers use it to land on
+  // output, checkpoint and end times.
+  void step_to(double t) { advance_step(t - time_, t); }
   // Sub-steps of at most time_step that cover interval exactly; returns their number.
   int advance(double interval);
 
@@ -82,6 +86,7 @@ class DemSolver {
   }
 
  private:
+  void advance_step(double dt, double t_end);
   void rebuild_neighbours();
   // Contact, gravity and external forces at the current state; with
   // half_kick > 0 also the closing half kick of free spheres.
@@ -101,6 +106,7 @@ class DemSolver {
   ParticleStore particles_;
   ClumpSet clumps_;
   NeighbourList neighbours_;
+  PeriodicBox box_;
   std::size_t walls_ = 0;
   std::vector<double> wall_mu_;
   std::vector<Vec3> wall_history_;  // sphere-major: [i * walls + w]

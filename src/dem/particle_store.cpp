@@ -21,6 +21,8 @@ std::size_t ParticleStore::add(const SphereSpec& s) {
   volume.push_back(v);
   mass.push_back(m);
   moment_of_inertia.push_back(0.4 * m * s.radius * s.radius);
+  inverse_mass.push_back(1.0 / m);
+  inverse_moment_of_inertia.push_back(1.0 / moment_of_inertia.back());
   contact_inverse_mass.push_back(s.fixed ? 0.0 : 1.0 / m);
   id.push_back(next_id_++);
   fixed.push_back(s.fixed ? 1 : 0);
@@ -44,7 +46,8 @@ void ParticleStore::permute(std::span<const std::uint32_t> new_to_old) {
   if (new_to_old.size() != owned_) throw std::logic_error("ParticleStore::permute: size differs from owned()");
   for (auto* f : {&position, &velocity, &angular_velocity, &force, &torque, &external_force})
     apply(*f, new_to_old, scratch_vec3_);
-  for (auto* f : {&radius, &density, &volume, &mass, &moment_of_inertia, &contact_inverse_mass})
+  for (auto* f : {&radius, &density, &volume, &mass, &moment_of_inertia, &inverse_mass, &inverse_moment_of_inertia,
+                  &contact_inverse_mass})
     apply(*f, new_to_old, scratch_real_);
   apply(id, new_to_old, scratch_id_);
   apply(fixed, new_to_old, scratch_flag_);

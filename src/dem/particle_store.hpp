@@ -35,6 +35,7 @@ struct ParticleStore {
   std::vector<Vec3> force, torque;   // totals of the last force evaluation
   std::vector<Vec3> external_force;  // F_int of eq:sp_newton, filled by the coupling
   std::vector<double> radius, density, volume, mass, moment_of_inertia;
+  std::vector<double> inverse_mass, inverse_moment_of_inertia;  // of the sphere itself
   // 1/m of the body the sphere belongs to (its clump's mass for clump members),
   // 0 for fixed spheres: the effective mass of a contact is 1/(1/m_i + 1/m_j).
   std::vector<double> contact_inverse_mass;
@@ -54,7 +55,8 @@ struct ParticleStore {
 
   template <class Visitor> void visit_state(Visitor&& v) {
     v(position); v(velocity); v(angular_velocity); v(force); v(torque); v(external_force);
-    v(radius); v(density); v(volume); v(mass); v(moment_of_inertia); v(contact_inverse_mass);
+    v(radius); v(density); v(volume); v(mass); v(moment_of_inertia); v(inverse_mass); v(inverse_moment_of_inertia);
+    v(contact_inverse_mass);
     v(id); v(fixed); v(clump);
     v(owned_); v(next_id_);
   }

@@ -1,0 +1,95 @@
+// DEM throughput on a settled bed: a 21 x 21 x 10 lattice of spheres (4410,
+// d = 4 mm, density 1200, 5.33 mm apart, periodic sides, floor below)
+// released under gravity and settled, then timed; and a 100 x 100 x 10
+// version (100,000 spheres). Hooke contacts kn = 2000 N/m, kt = 2/7 kn,
+// viscous damping gamma_n = 4300 1/s (e ~ 0.5), gamma_t = gamma_n / 2,
+// Coulomb friction 0.5, dt = 1e-5 s: the set-up of bench/lammps/bed.in.
+//
+// Reports particle-steps per second ("particle_steps_per_s") on 1 and 2 threads.
+//   bench_dem_bed [--benchmark_filter=4410]
+#include <benchmark/benchmark.h>
+
+#include <omp.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "dem_solver.hpp"
+#include "sphere_generators.hpp"
+
+namespace laden::dem {
+namespace {
+
+constexpr double diameter = 0.004, density = 1200.0, spacing = 0.00533, dt = 1e-5;
+constexpr double settle_time = 0.1;  // s: every column has landed and come to rest by then
+
+std::unique_ptr<DemSolver> settled_bed(int nx, int ny, int nz) {
+  Domain domain;
+  domain.lo = {0.0, 0.0, 0.0};
+  domain.hi = {nx * spacing, ny * spacing, 0.08};
+  domain.periodic = {true, true, false};
+  WallPlane floor;
+  floor.name = "zlo";
+  floor.normal = {0.0, 0.0, 1.0};
+  domain.walls.push_back(floor);
+
+  ParticleStore particles;
+  BlockSpec block;
+  block.origin = {0.5 * spacing, 0.5 * spacing, 0.003};  // bottom layer 1 mm above the floor
+  block.counts = {nx, ny, nz};
+  block.spacing = {spacing, spacing, spacing};
+  block.radius = 0.5 * diameter;
+  block.density = density;
+  add_block(particles, block);
+
+  ContactInputs in;
+  in.kn = 2000.0;
+  in.gamma_n = 4300.0;
+  in.tangential_damping_ratio = 0.5;
+  in.reference_mass = 0.5 * density * sphere_volume(0.5 * diameter);
+  SolverSettings settings;
+  settings.time_step = dt;
+  settings.skin = 0.1 * diameter;
+  settings.friction = settings.wall_friction = 0.5;
+  auto solver = std::make_unique<DemSolver>(domain, make_contact_model("linear", "viscous", "linear_coulomb", in),
+                                            settings, std::move(particles));
+  solver->advance(settle_time);
+  double kinetic = 0.0;
+  const auto& p = solver->particles();
+  for (std::size_t i = 0; i < p.owned(); ++i) kinetic += 0.5 * p.mass[i] * norm2(p.velocity[i]);
+  const auto counts = solver->contact_counts();
+  std::fprintf(stderr, "settled %zu spheres: kinetic energy %.3e J, %zu contacts, %zu wall contacts, %zu pairs listed\n",
+               p.owned(), kinetic, counts.pairs, counts.walls, solver->neighbours().pair_count());
+  return solver;
+}
+
+// Settling takes long for the big bed: each size is settled once per process.
+DemSolver& bed(int nx, int ny, int nz) {
+  static std::map<int, std::unique_ptr<DemSolver>> cache;
+  auto& entry = cache[nx * ny * nz];
+  if (!entry) entry = settled_bed(nx, ny, nz);
+  return *entry;
+}
+
+void run(benchmark::State& state, DemSolver& solver) {
+  const int threads = static_cast<int>(state.range(0));
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  const auto n = static_cast<double>(solver.particles().owned());
+  for (auto _ : state) solver.step();
+  omp_set_num_threads(saved);
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["threads"] = threads;
+}
+
+void BM_SettledBed4410(benchmark::State& state) { run(state, bed(21, 21, 10)); }
+void BM_SettledBed100k(benchmark::State& state) { run(state, bed(100, 100, 10)); }
+
+BENCHMARK(BM_SettledBed4410)->Arg(1)->Arg(2)->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SettledBed100k)->Arg(1)->Arg(2)->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace laden::dem
+
+BENCHMARK_MAIN();

@@ -1,0 +1,201 @@
+#include "dem_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "dem_setup.hpp"
+#include "errors.hpp"
+#include "vtk_writer.hpp"
+
+namespace laden::run {
+
+void declare_dem_keys(Schema& schema) { dem::declare_keys(schema); }
+
+namespace {
+
+template <class T> struct is_vector : std::false_type {};
+template <class T> struct is_vector<std::vector<T>> : std::true_type {};
+
+struct StateWriter {
+  io::CheckpointWriter& out;
+  template <class T> void operator()(T& v) {
+    if constexpr (is_vector<T>::value)
+      out.array(v);
+    else
+      out.value(v);
+  }
+};
+
+struct StateReader {
+  io::CheckpointReader& in;
+  template <class T> void operator()(T& v) {
+    if constexpr (is_vector<T>::value)
+      v = in.array<typename T::value_type>();
+    else
+      v = in.value<T>();
+  }
+};
+
+}  // namespace
+
+void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver) {
+  out.tag("dem");
+  out.value<std::uint64_t>(solver.particles().size());
+  out.value<std::uint64_t>(solver.clumps().count());
+  // visit_state only reads through the writer; the solver is not changed.
+  StateWriter writer{out};
+  const_cast<dem::DemSolver&>(solver).visit_state(writer);
+  out.tag("dem-end");
+}
+
+void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver) {
+  in.tag("dem");
+  const auto spheres = in.value<std::uint64_t>();
+  const auto clumps = in.value<std::uint64_t>();
+  if (spheres != solver.particles().size() || clumps != solver.clumps().count())
+    throw InputError(fmt::format("checkpoint: {} spheres in {} clumps, but the case makes {} spheres in {} clumps; "
+                                 "expected a checkpoint of this case",
+                                 spheres, clumps, solver.particles().size(), solver.clumps().count()));
+  StateReader reader{in};
+  solver.visit_state(reader);
+  in.tag("dem-end");
+}
+
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::DemSolver& solver) {
+  const auto& p = solver.particles();
+  const std::size_t n = p.owned();
+  std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
+  std::vector<io::ScalarField> scalars{{"radius", {}}, {"id", {}}, {"clump", {}}, {"fixed", {}}, {"speed", {}}};
+  for (auto& s : scalars) s.values.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    scalars[0].values.push_back(p.radius[i]);
+    scalars[1].values.push_back(static_cast<double>(p.id[i]));
+    scalars[2].values.push_back(static_cast<double>(p.clump[i]));
+    scalars[3].values.push_back(p.fixed[i]);
+    scalars[4].values.push_back(norm(p.velocity[i]));
+  }
+  std::vector<io::VectorField> vectors{{"velocity", {p.velocity.begin(), p.velocity.begin() + n}},
+                                       {"angular_velocity", {p.angular_velocity.begin(), p.angular_velocity.begin() + n}},
+                                       {"force", {p.force.begin(), p.force.begin() + n}}};
+  const std::string file = fmt::format("vtk/particles_{:06d}.vtp", frame);
+  io::write_vtp(out.file(file), points, scalars, vectors);
+  return {"particles", file};
+}
+
+namespace {
+
+struct BedState {
+  double kinetic_energy = 0.0, max_speed = 0.0, mean_z = 0.0, top_z = 0.0, bottom_z = 0.0, mean_velocity_z = 0.0;
+};
+
+BedState bed_state(const dem::DemSolver& solver) {
+  const auto& p = solver.particles();
+  BedState b;
+  double mass = 0.0, momentum_z = 0.0;
+  b.top_z = -std::numeric_limits<double>::infinity();
+  b.bottom_z = std::numeric_limits<double>::infinity();
+  // Member spheres carry their clump's rigid motion, so the sum over spheres
+  // is also the clumps' translational plus rotational energy.
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    const double speed2 = norm2(p.velocity[i]);
+    b.kinetic_energy += 0.5 * p.mass[i] * speed2 + 0.5 * p.moment_of_inertia[i] * norm2(p.angular_velocity[i]);
+    b.max_speed = std::max(b.max_speed, std::sqrt(speed2));
+    b.mean_z += p.position[i].z;
+    b.top_z = std::max(b.top_z, p.position[i].z + p.radius[i]);
+    b.bottom_z = std::min(b.bottom_z, p.position[i].z - p.radius[i]);
+    mass += p.mass[i];
+    momentum_z += p.mass[i] * p.velocity[i].z;
+  }
+  if (p.owned() > 0) {
+    b.mean_z /= static_cast<double>(p.owned());
+    b.mean_velocity_z = momentum_z / mass;
+  } else {
+    b.top_z = b.bottom_z = 0.0;
+  }
+  return b;
+}
+
+class DemSimulation final : public Simulation {
+ public:
+  DemSimulation(const Config& config, const Domain& domain)
+      : solver_(dem::make_solver(config, domain)), end_time_(config.real("case.end_time")) {}
+
+  double time() const override { return solver_->time(); }
+  double end_time() const override { return end_time_; }
+  std::uint64_t step_count() const override { return solver_->step_count(); }
+
+  void schedule_stop(double t) override {
+    if (t > solver_->time()) stops_.push_back(t);
+    std::sort(stops_.begin(), stops_.end());
+  }
+
+  void advance() override {
+    const double t = solver_->time();
+    const double dt = solver_->time_step();
+    // Land exactly on scheduled stops and on the end time; a step that would
+    // stop just short of one is stretched onto it.
+    double target = t + dt;
+    while (!stops_.empty() && stops_.front() <= t) stops_.erase(stops_.begin());
+    if (!stops_.empty() && target >= stops_.front() - 1e-3 * dt) target = stops_.front();
+    if (target >= end_time_ - 1e-3 * dt) target = end_time_;
+    solver_->step_to(target);
+  }
+
+  std::vector<std::string> series_columns() const override {
+    return {"kinetic_energy", "max_speed", "mean_velocity_z", "mean_z", "top_z", "bottom_z",
+            "contacts", "wall_contacts", "max_overlap_ratio", "gravity_factor"};
+  }
+
+  std::vector<double> series_values() const override {
+    const BedState b = bed_state(*solver_);
+    const dem::ContactCounts c = solver_->contact_counts();
+    return {b.kinetic_energy, b.max_speed, b.mean_velocity_z, b.mean_z, b.top_z, b.bottom_z,
+            static_cast<double>(c.pairs), static_cast<double>(c.walls), c.max_overlap_ratio,
+            solver_->gravity_factor()};
+  }
+
+  std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
+    return {write_dem_frame(out, frame, *solver_)};
+  }
+
+  // Scheduled stops are not state: the runner announces them again after a restart.
+  void save(io::CheckpointWriter& out) const override { save_dem_state(out, *solver_); }
+  void load(io::CheckpointReader& in) override { load_dem_state(in, *solver_); }
+
+  void finish(io::OutputDir&, nlohmann::json& results) override {
+    const BedState b = bed_state(*solver_);
+    const dem::ContactCounts c = solver_->contact_counts();
+    const auto& model = solver_->contact_model();
+    results["spheres"] = solver_->particles().owned();
+    results["clumps"] = solver_->clumps().count();
+    results["final_kinetic_energy"] = b.kinetic_energy;
+    results["final_max_speed"] = b.max_speed;
+    results["bed_height"] = b.top_z - solver_->domain().lo.z;
+    results["mean_z"] = b.mean_z;
+    results["contacts"] = c.pairs;
+    results["wall_contacts"] = c.walls;
+    results["max_overlap_ratio"] = c.max_overlap_ratio;
+    results["dem_time_step"] = solver_->time_step();
+    results["contact_time"] = model.contact_time();
+    results["normal_stiffness"] = model.normal_stiffness();
+    results["contact_model"] = model.normal_name + " + " + model.damping_name + " + " + model.tangential_name;
+    results["neighbour_list_builds"] = solver_->neighbours().rebuild_count();
+    results["dem_steps"] = solver_->step_count();
+  }
+
+ private:
+  std::unique_ptr<dem::DemSolver> solver_;
+  double end_time_;
+  std::vector<double> stops_;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulation> make_dem_simulation(const Config& config, const Domain& domain, io::OutputDir&) {
+  return std::make_unique<DemSimulation>(config, domain);
+}
+
+}  // namespace laden::run
