@@ -6,6 +6,7 @@
 //                               [--tolerance T] [--threads P] [--solver NAME]
 //                               [--momentum-solver NAME]
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -52,7 +53,13 @@ int main(int argc, char** argv) {
   FvmSolver solver(Grid(Vec3{}, Vec3{side, side, side}, {cells, cells, cells}, faces), settings);
   const double dt = courant * (side / cells) / lid;
 
+  auto cpu_seconds = [] {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  };
   int pressure_iterations = 0, momentum_iterations = 0;
+  const double cpu_start = cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     solver.advance(dt);
@@ -60,6 +67,7 @@ int main(int argc, char** argv) {
     for (const auto& m : solver.last_step().momentum) momentum_iterations += m.iterations;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = cpu_seconds() - cpu_start;
   const double cell_steps = double(cells) * cells * cells * steps;
   std::printf("laden fvm cavity: cells %d^3, steps %d, dt %.6g s, threads %d, solver %s, tolerance %.1e\n", cells,
               steps, dt, omp_get_max_threads(), solver_name.c_str(), tolerance);
@@ -68,6 +76,8 @@ int main(int argc, char** argv) {
               double(momentum_iterations) / steps);
   std::printf("  max |u| %.6f m/s, kinetic energy %.6e J, continuity residual %.2e\n", solver.max_speed(),
               solver.kinetic_energy(), solver.continuity_residual());
+  std::printf("  cpu time %.3f s (all threads): %.4g cell-steps per cpu-second\n", cpu, cell_steps / cpu);
   std::printf("cell_steps_per_second=%.6g\n", cell_steps / seconds);
+  std::printf("cell_steps_per_cpu_second=%.6g\n", cell_steps / cpu);
   return 0;
 }

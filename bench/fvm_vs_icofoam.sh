@@ -30,6 +30,7 @@ dt=$(python3 -c "print(0.3 * 0.1 / $cells / 1.0)")
 end_time=$(python3 -c "print($steps * $dt)")
 
 rate_of() { sed -n 's/^cell_steps_per_second=//p' "$1"; }
+cpu_rate_of() { sed -n 's/^cell_steps_per_cpu_second=//p' "$1"; }
 
 echo "== laden fvm: ${cells}^3 cells, $steps steps, dt = $dt s, pressure tolerance $tolerance"
 for threads in 1 2; do
@@ -38,21 +39,26 @@ for threads in 1 2; do
 done
 laden1=$(rate_of "$out/laden_1threads.log")
 laden2=$(rate_of "$out/laden_2threads.log")
+laden1_cpu=$(cpu_rate_of "$out/laden_1threads.log")
+laden2_cpu=$(cpu_rate_of "$out/laden_2threads.log")
 
-icofoam_rate() {  # log, cells, steps -> cell-steps/s over the whole time loop
-  python3 - "$1" "$cells" "$steps" <<'PY'
+icofoam_rate() {  # log, ranks -> "wall-rate cpu-rate" in cell-steps/s
+  # Wall: the last ClockTime (whole seconds, includes start-up); cpu: rank 0's
+  # ExecutionTime times the ranks, i.e. cell-steps per cpu-second of all ranks.
+  python3 - "$1" "$2" "$cells" "$steps" <<'PY'
 import re, sys
-log, n, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-clock = [float(m.group(1)) for m in re.finditer(r"ExecutionTime = ([0-9.eE+-]+) s", open(log).read())]
-if not clock:
-    print("nan"); sys.exit()
-# The first report includes the start-up; rate over all steps and over steps 2..N.
-total = n**3 * steps / clock[-1]
-print(f"{total:.6g}")
+log, ranks, n, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+text = open(log).read()
+done = len(re.findall(r"^Time = ", text, re.M))
+cpu = [float(m) for m in re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", text)]
+wall = [float(m) for m in re.findall(r"ClockTime = ([0-9.eE+-]+) s", text)]
+if not cpu or done < steps:
+    print("nan nan"); sys.exit()
+print(f"{n**3 * steps / max(wall[-1], 1e-9):.6g} {n**3 * steps / (ranks * cpu[-1]):.6g}")
 PY
 }
 
-ico2="n/a"; ico1="n/a"
+ico2="n/a"; ico1="n/a"; ico2_cpu="n/a"; ico1_cpu="n/a"
 if command -v icoFoam >/dev/null 2>&1; then
   export WM_PROJECT_DIR=/usr/share/openfoam
   # shellcheck disable=SC1091
@@ -66,13 +72,13 @@ if command -v icoFoam >/dev/null 2>&1; then
   (cd "$case_dir" && blockMesh > log.blockMesh 2>&1 && decomposePar -force > log.decomposePar 2>&1)
   echo "== icoFoam ($p_solver, tolerance $tolerance): 2 MPI ranks"
   (cd "$case_dir" && mpirun --allow-run-as-root --oversubscribe -np 2 icoFoam -parallel > log.icoFoam.2 2>&1)
-  ico2=$(icofoam_rate "$case_dir/log.icoFoam.2")
+  read -r ico2 ico2_cpu < <(icofoam_rate "$case_dir/log.icoFoam.2" 2)
   grep -E "^ExecutionTime" "$case_dir/log.icoFoam.2" | tail -1
   echo "icoFoam 2 ranks: $ico2 cell-steps/s"
   if [[ "${ICOFOAM_SERIAL:-0}" == 1 ]]; then
     echo "== icoFoam: 1 rank"
     (cd "$case_dir" && icoFoam > log.icoFoam.1 2>&1)
-    ico1=$(icofoam_rate "$case_dir/log.icoFoam.1")
+    read -r ico1 ico1_cpu < <(icofoam_rate "$case_dir/log.icoFoam.1" 1)
     echo "icoFoam 1 rank: $ico1 cell-steps/s"
   fi
 else
@@ -82,14 +88,20 @@ fi
 echo "== transfer grid: porosity of the 21 x 21 x 10 block (4410 spheres) at 40^3 sub-cells per cell"
 "$transfer" | tee "$out/transfer_grid.log"
 
-python3 - "$laden1" "$laden2" "$ico2" "$ico1" <<'PY' | tee "$out/summary.txt"
+python3 - "$laden1" "$laden2" "$ico2" "$ico1" "$laden1_cpu" "$laden2_cpu" "$ico2_cpu" "$ico1_cpu" <<'PY' | tee "$out/summary.txt"
 import sys
-l1, l2, i2, i1 = (float(x) if x not in ("n/a", "nan", "") else float("nan") for x in sys.argv[1:5])
-print(f"laden fvm, 1 thread : {l1/1e6:.3f} M cell-steps/s")
-print(f"laden fvm, 2 threads: {l2/1e6:.3f} M cell-steps/s")
-print(f"icoFoam,   2 ranks  : {i2/1e6:.3f} M cell-steps/s")
+def number(x):
+    try:
+        return float(x)
+    except ValueError:
+        return float("nan")
+l1, l2, i2, i1, c1, c2, ci2, ci1 = (number(x) for x in sys.argv[1:9])
+print("                      wall-clock rate        per cpu-second (all threads/ranks)")
+print(f"laden fvm, 1 thread : {l1/1e6:8.3f} M cell-steps/s   {c1/1e6:8.3f} M")
+print(f"laden fvm, 2 threads: {l2/1e6:8.3f} M cell-steps/s   {c2/1e6:8.3f} M")
+print(f"icoFoam,   2 ranks  : {i2/1e6:8.3f} M cell-steps/s   {ci2/1e6:8.3f} M")
 if i1 == i1:
-    print(f"icoFoam,   1 rank   : {i1/1e6:.3f} M cell-steps/s")
-print(f"ratio laden (2 threads) / icoFoam (2 ranks): {l2/i2:.2f}  (target >= 3)")
-print(f"ratio laden (1 thread)  / icoFoam (2 ranks): {l1/i2:.2f}")
+    print(f"icoFoam,   1 rank   : {i1/1e6:8.3f} M cell-steps/s   {ci1/1e6:8.3f} M")
+print(f"ratio laden 2 threads / icoFoam 2 ranks: wall {l2/i2:.2f}, cpu {c2/ci2:.2f}  (target >= 3)")
+print(f"ratio laden 1 thread  / icoFoam 2 ranks: wall {l1/i2:.2f}")
 PY

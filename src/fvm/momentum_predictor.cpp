@@ -2,7 +2,8 @@
 // the staggered control volume of each face-normal velocity component,
 // multiplied through by the cell volume V so the matrix is symmetric:
 //   V (rho eps_f^{n+1} / dt + K_f) u* - V div(eps mu grad u*)
-//     = V [ rho eps_f^n u^n / dt - div(rho eps u u)^n + eps_f^{n+1} (rho g - grad p^n) + S_f ]
+//     = V [ rho eps_f^n u^n / dt - div(rho eps u u)^n + eps_f^{n+1} (rho g - grad p^n) + S_f
+//           + div(eps mu ((grad u)^T - 2/3 div u I))^n ]
 // Walls enter through ghost values (no-slip: u_ghost = 2 u_wall - u).
 #include <fmt/format.h>
 
@@ -40,7 +41,8 @@ void FvmSolver::assemble_momentum(int a, double dt) {
   const ConvectionScheme scheme = settings_.convection;
   const auto& eps = state_.fluid_fraction;
   const auto& eps_old = state_.fluid_fraction_old;
-  const auto& u = state_.velocity[a];
+  const auto& old_velocity = state_.velocity;
+  const auto& u = old_velocity[a];
   const auto& p = state_.pressure;
   const auto& K = w.source_implicit;
   const auto& S = w.source_explicit[a];
@@ -111,9 +113,34 @@ void FvmSolver::assemble_momentum(int a, double dt) {
             }
           }
         }
+        // Explicit rest of div(eps tau) (eq:fvm_momentum), tau = mu (grad u + grad u^T - 2/3 div u I):
+        // d/da(eps mu (du_a/da - 2/3 div u)) + sum_{b != a} d/db(eps mu du_b/da). It vanishes for
+        // uniform eps and a divergence-free field; where eps varies, div u = -(Deps/Dt)/eps does not.
+        double viscous_transpose = 0.0;
+        {
+          auto divergence = [&](std::size_t cell) {
+            double d = 0.0;
+            for (int b = 0; b < 3; ++b) d += (old_velocity[b][cell + grid_.stride(b)] - old_velocity[b][cell]) / grid_.h(b);
+            return d;
+          };
+          const double du_R = (u[q + sa] - u[q]) / ha, du_L = (u[q] - u[q - sa]) / ha;
+          viscous_transpose += mu * (eps[R] * (du_R - 2.0 / 3.0 * divergence(R)) -
+                                     eps[L] * (du_L - 2.0 / 3.0 * divergence(L))) / ha;
+          for (int b = 0; b < 3; ++b) {
+            if (b == a) continue;
+            const std::size_t t = grid_.stride(b);
+            const auto& ub = old_velocity[b];
+            const double e_hi = 0.25 * (eps[L] + eps[R] + eps[L + t] + eps[R + t]);
+            const double e_lo = 0.25 * (eps[L] + eps[R] + eps[L - t] + eps[R - t]);
+            const double g_hi = (ub[R + t] - ub[L + t]) / ha;  // d u_b / d a on the edge above
+            const double g_lo = (ub[R] - ub[L]) / ha;          // and below
+            viscous_transpose += mu * (e_hi * g_hi - e_lo * g_lo) / grid_.h(b);
+          }
+        }
         const double grad_p = (p[R] - p[L]) / ha;
         const double S_f = 0.5 * (S[L] + S[R]);
-        rhs[c] = V * (rho * eps_f_old * u[q] / dt - rho * convection + eps_f * (rho * g - grad_p) + S_f) +
+        rhs[c] = V * (rho * eps_f_old * u[q] / dt - rho * convection + eps_f * (rho * g - grad_p) + S_f +
+                      viscous_transpose) +
                  boundary_rhs;
         base_diag[c] = diag;
         guess[c] = u[q];
