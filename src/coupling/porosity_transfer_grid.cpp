@@ -1,7 +1,6 @@
 #include "porosity_transfer_grid.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -20,6 +19,24 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 std::int64_t wrap(std::int64_t i, std::int64_t n) {
   i %= n;
   return i < 0 ? i + n : i;
+}
+
+// floor / ceil without a libm call (the loops below run once per sub-cell row).
+std::int64_t floor_to_int(double x) {
+  const auto i = static_cast<std::int64_t>(x);
+  return i - (x < static_cast<double>(i) ? 1 : 0);
+}
+std::int64_t ceil_to_int(double x) {
+  const auto i = static_cast<std::int64_t>(x);
+  return i + (x > static_cast<double>(i) ? 1 : 0);
+}
+
+// Bits set in a word (SWAR; a portable build has no popcnt instruction).
+int bit_count(std::uint64_t v) {
+  v = v - ((v >> 1) & 0x5555555555555555ull);
+  v = (v & 0x3333333333333333ull) + ((v >> 2) & 0x3333333333333333ull);
+  v = (v + (v >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  return static_cast<int>((v * 0x0101010101010101ull) >> 56);
 }
 
 // Sets bits [first, last] of a row stored in consecutive 64-bit words.
@@ -96,8 +113,8 @@ void PorosityTransferGrid::compute(std::span<const Vec3> centres, std::span<cons
       const double L = total[a] * sub_[a];
       if (periodic_[a]) c[a] -= L * std::floor((c[a] - lo_[a]) / L);
       // Sub-cell g has its centre at lo + (g + 0.5) h.
-      first[a] = static_cast<std::int64_t>(std::ceil((c[a] - r - lo_[a]) / sub_[a] - 0.5));
-      last[a] = static_cast<std::int64_t>(std::floor((c[a] + r - lo_[a]) / sub_[a] - 0.5));
+      first[a] = ceil_to_int((c[a] - r - lo_[a]) / sub_[a] - 0.5);
+      last[a] = floor_to_int((c[a] + r - lo_[a]) / sub_[a] - 0.5);
       if (periodic_[a]) {
         last[a] = std::min(last[a], first[a] + total[a] - 1);  // a sphere wider than the box
       } else {
@@ -108,6 +125,7 @@ void PorosityTransferGrid::compute(std::span<const Vec3> centres, std::span<cons
     }
     if (empty) continue;
     const double r2 = r * r;
+    const double inverse_sub_x = 1.0 / sub_[0];
     for (std::int64_t gz = first[2]; gz <= last[2]; ++gz) {
       const double dz = lo_[2] + (gz + 0.5) * sub_[2] - c[2];
       const std::int64_t wz = periodic_[2] ? wrap(gz, total[2]) : gz;
@@ -117,8 +135,8 @@ void PorosityTransferGrid::compute(std::span<const Vec3> centres, std::span<cons
         const double chord2 = r2 - dy * dy - dz * dz;
         if (chord2 < 0.0) continue;
         const double half = std::sqrt(chord2);
-        std::int64_t x0 = static_cast<std::int64_t>(std::ceil((c[0] - half - lo_[0]) / sub_[0] - 0.5));
-        std::int64_t x1 = static_cast<std::int64_t>(std::floor((c[0] + half - lo_[0]) / sub_[0] - 0.5));
+        std::int64_t x0 = ceil_to_int((c[0] - half - lo_[0]) * inverse_sub_x - 0.5);
+        std::int64_t x1 = floor_to_int((c[0] + half - lo_[0]) * inverse_sub_x - 0.5);
         if (periodic_[0]) {
           x1 = std::min(x1, x0 + total[0] - 1);
         } else {
@@ -136,7 +154,7 @@ void PorosityTransferGrid::compute(std::span<const Vec3> centres, std::span<cons
   for (std::size_t cell : touched_) {
     const std::uint64_t* bits = pool_.data() + std::size_t(block_of_cell_[cell]) * words_per_cell_;
     std::uint32_t count = 0;
-    for (std::size_t w = 0; w < words_per_cell_; ++w) count += static_cast<std::uint32_t>(std::popcount(bits[w]));
+    for (std::size_t w = 0; w < words_per_cell_; ++w) count += static_cast<std::uint32_t>(bit_count(bits[w]));
     marked_[cell] = count;
   }
   const double per_cell = double(n_) * n_ * n_;
