@@ -9,7 +9,9 @@
 #
 #   bash bench/fvm_vs_icofoam.sh [build-dir] [out-dir]
 # Environment: CELLS (64), STEPS (50), P_TOLERANCE (1e-6), P_SOLVER (PCG or GAMG),
-#              ICOFOAM_SERIAL (0).
+#              ICOFOAM_SERIAL (0), OMP_WAIT_POLICY (passive: idle threads sleep, and
+#              MPI ranks yield, which keeps both codes usable on a shared machine;
+#              set active on a dedicated one).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-build}"
@@ -20,6 +22,9 @@ tolerance="${P_TOLERANCE:-1e-6}"
 p_solver="${P_SOLVER:-PCG}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
+if [[ "$OMP_WAIT_POLICY" == passive ]]; then export OMPI_MCA_mpi_yield_when_idle=1; fi
+echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg), OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
 
 bench="$build/bench/bench_fvm_lid_driven_cavity"
 transfer="$build/bench/bench_fvm_transfer_grid"
