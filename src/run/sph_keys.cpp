@@ -31,6 +31,10 @@ void declare_sph_keys(Schema& schema) {
               "floor of the wall distance d_a in the ghost velocity factor 1 + d_k/d_a, in units of dx")
       .positive();
 
+  schema.boolean("sph.wall.tangential_pressure_gradient", true,
+                 "ghost pressure follows the fluid's pressure gradient along the wall (needed for side walls "
+                 "under gravity); false: only the hydrostatic extrapolation along the normal");
+
   schema.table_array("sph.fill", "boxes filled with fluid particles; none: the whole container");
   schema.vec3("sph.fill[].lo", "lower corner of the box, m");
   schema.vec3("sph.fill[].hi", "upper corner of the box, m");

@@ -56,19 +56,11 @@ void NeighbourList::build(std::span<const Vec3> positions, const std::vector<Wal
 
   wall_particles_.clear();
   contact_start_.clear();
-  full_start_.assign(1, 0);
-  full_partner_.clear();
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     if (c > 0 && contacts_[c - 1].particle == contacts_[c].particle) continue;
     const std::uint32_t a = contacts_[c].particle;
     wall_particles_.push_back(a);
     contact_start_.push_back(static_cast<std::uint32_t>(c));
-    const std::size_t first = full_partner_.size();
-    cells.for_each_near(reference_[a], reach(), [&](std::uint32_t b, const Vec3&, double r2) {
-      if (b != a && r2 < reach2) full_partner_.push_back(b);
-    });
-    std::sort(full_partner_.begin() + static_cast<std::ptrdiff_t>(first), full_partner_.end());
-    full_start_.push_back(static_cast<std::uint32_t>(full_partner_.size()));
   }
   contact_start_.push_back(static_cast<std::uint32_t>(contacts_.size()));
 }

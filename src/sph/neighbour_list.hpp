@@ -35,14 +35,10 @@ class NeighbourList {
   const std::vector<std::uint32_t>& partner_indices() const { return partner_; }
   // Sorted by particle, then by wall index.
   const std::vector<WallContact>& wall_contacts() const { return contacts_; }
-  // The particles with wall contacts, each once, in order; for the q-th of
-  // them, its contacts are [contact_start(q), contact_start(q + 1)) and all its
-  // neighbours (both directions of the half list) are full_partners(q).
+  // The particles with wall contacts, each once, in order; the q-th one's
+  // contacts are [contact_start(q), contact_start(q + 1)).
   const std::vector<std::uint32_t>& wall_particles() const { return wall_particles_; }
   std::size_t contact_start(std::size_t q) const { return contact_start_[q]; }
-  std::span<const std::uint32_t> full_partners(std::size_t q) const {
-    return {full_partner_.data() + full_start_[q], full_partner_.data() + full_start_[q + 1]};
-  }
   const std::vector<Vec3>& reference_positions() const { return reference_; }
   std::size_t pair_count() const { return partner_.size(); }
   double reach() const { return support_ + skin_; }
@@ -55,7 +51,7 @@ class NeighbourList {
   std::vector<std::uint32_t> start_;  // size n + 1
   std::vector<std::uint32_t> partner_;
   std::vector<WallContact> contacts_;
-  std::vector<std::uint32_t> wall_particles_, contact_start_, full_start_, full_partner_;
+  std::vector<std::uint32_t> wall_particles_, contact_start_;
 };
 
 }  // namespace laden::sph

@@ -11,7 +11,7 @@ namespace laden::sph {
 RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters)
     : kernel_(kernel), domain_(domain), parameters_(parameters) {}
 
-template <bool with_diffusion, class K>
+template <bool with_diffusion, bool with_gradient, class K>
 void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::size_t n) {
   const int threads = omp_get_max_threads();
   thread_rates_.resize(threads);
@@ -49,6 +49,9 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
     auto& rates = thread_rates_[t];
     rates.resize(n);
     std::fill(rates.begin() + static_cast<std::ptrdiff_t>(lo), rates.end(), PairRate{});
+    auto& gradients = thread_gradients_[t];
+    if constexpr (with_gradient) gradients.assign(list.wall_particles().size(), GradientSums{});
+    const std::int32_t* wall_index = wall_index_.data();
     for (std::size_t a = lo; a < hi; ++a) {
       const PairInput& pa = in[a];
       PairRate rate_a = rates[a];
@@ -61,6 +64,31 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
         if (r2 >= support2) continue;
         const double F = kernel.gradient_over_r(std::sqrt(r2));
         add_pair<with_diffusion>(pa, pb, d, r2, F, nu, delta2, diffusion, rate_a, rates[b]);
+        if constexpr (with_gradient) {
+          const std::int32_t qa = wall_index[a], qb = wall_index[b];
+          if (qa >= 0 || qb >= 0) {
+            // Randles & Libersky: G = sum V_b (p_b - p_a) grad_a W, M = sum V_b (r_b - r_a) (x) grad_a W.
+            const double p_diff = pb.pressure_over_density2 * pb.density * pb.density -
+                                  pa.pressure_over_density2 * pa.density * pa.density;
+            const double dd[6] = {d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
+            if (qa >= 0) {
+              const double w = -pb.mass * pb.inverse_density * F;
+              auto& g = gradients[qa];
+              g.G[0] -= w * p_diff * d.x;
+              g.G[1] -= w * p_diff * d.y;
+              g.G[2] -= w * p_diff * d.z;
+              for (int c = 0; c < 6; ++c) g.M[c] += w * dd[c];
+            }
+            if (qb >= 0) {
+              const double w = -pa.mass * pa.inverse_density * F;
+              auto& g = gradients[qb];
+              g.G[0] -= w * p_diff * d.x;
+              g.G[1] -= w * p_diff * d.y;
+              g.G[2] -= w * p_diff * d.z;
+              for (int c = 0; c < 6; ++c) g.M[c] += w * dd[c];
+            }
+          }
+        }
       }
       rates[a] = rate_a;
     }
@@ -76,6 +104,17 @@ void RateEvaluator::pair_loop(const K& kernel, const NeighbourList& list, std::s
         total[a].acceleration += other[a].acceleration;
         total[a].density_rate += other[a].density_rate;
       }
+    }
+    if constexpr (with_gradient) {
+      const std::size_t count = list.wall_particles().size();
+      const std::size_t glo = count * t / nt, ghi = count * (t + 1) / nt;
+      auto& first = thread_gradients_[0];
+      for (int u = 1; u < nt; ++u)
+        for (std::size_t q = glo; q < ghi; ++q)
+          for (int c = 0; c < 3; ++c) first[q].G[c] += thread_gradients_[u][q].G[c];
+      for (int u = 1; u < nt; ++u)
+        for (std::size_t q = glo; q < ghi; ++q)
+          for (int c = 0; c < 6; ++c) first[q].M[c] += thread_gradients_[u][q].M[c];
     }
   }
 }
@@ -99,30 +138,6 @@ Vec3 solve_symmetric(const double m[6], const Vec3& G, int dimension) {
               (c02 * G.x + c12 * G.y + c22 * G.z) / det};
 }
 
-// Renormalised kernel estimate of grad p at a from its fluid neighbours,
-// first-order consistent in a truncated support (Randles & Libersky 1996).
-template <class K>
-Vec3 pressure_gradient(const K& kernel, const FluidParticles& p, std::size_t a, std::span<const std::uint32_t> partners,
-                       const Domain& domain, int dimension) {
-  const double support2 = kernel.support() * kernel.support();
-  double m[6] = {0, 0, 0, 0, 0, 0};
-  Vec3 G;
-  for (const std::uint32_t b : partners) {
-    const Vec3 d = domain.minimum_image(p.position[b] - p.position[a]);  // r_b - r_a
-    const double r2 = norm2(d);
-    if (r2 >= support2) continue;
-    const double w = -p.volume(b) * kernel.gradient_over_r(std::sqrt(r2));  // > 0
-    G += (w * (p.pressure[b] - p.pressure[a])) * d;
-    m[0] += w * d.x * d.x;
-    m[1] += w * d.x * d.y;
-    m[2] += w * d.x * d.z;
-    m[3] += w * d.y * d.y;
-    m[4] += w * d.y * d.z;
-    m[5] += w * d.z * d.z;
-  }
-  return solve_symmetric(m, G, dimension);
-}
-
 }  // namespace
 
 void RateEvaluator::wall_loop(FluidParticles& p, const NeighbourList& list, const std::vector<WallSurface>& walls,
@@ -136,9 +151,11 @@ void RateEvaluator::wall_loop(FluidParticles& p, const NeighbourList& list, cons
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t q = 0; q < count; ++q) {
     const std::uint32_t a = particles[q];
-    const Vec3 gradient = std::visit(
-        [&](const auto& k) { return pressure_gradient(k, p, a, list.full_partners(q), domain_, domain_.dimension); },
-        kernel_);
+    Vec3 gradient;
+    if (parameters_.tangential_pressure_gradient) {
+      const GradientSums& g = thread_gradients_[0][q];
+      gradient = solve_symmetric(g.M, Vec3{g.G[0], g.G[1], g.G[2]}, domain_.dimension);
+    }
     const GhostParticleState state{p.velocity[a], p.density[a], p.pressure[a], gradient};
     constexpr int max_planes = 8;
     TangentPlane planes[max_planes], others[max_planes];
@@ -169,12 +186,20 @@ void RateEvaluator::evaluate(FluidParticles& p, const NeighbourList& list, const
     p.pressure[a] = eos.pressure(rho, p.fluid_fraction[a]);  // eq:state
     inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho};
   }
+  const bool gradient = parameters_.tangential_pressure_gradient && !list.wall_particles().empty();
+  if (gradient) {
+    wall_index_.assign(n, -1);
+    for (std::size_t q = 0; q < list.wall_particles().size(); ++q)
+      wall_index_[list.wall_particles()[q]] = static_cast<std::int32_t>(q);
+  }
+  thread_gradients_.resize(omp_get_max_threads());
   std::visit(
       [&](const auto& k) {
-        if (parameters_.density_diffusion > 0.0)
-          pair_loop<true>(k, list, n);
-        else
-          pair_loop<false>(k, list, n);
+        const bool diffusion = parameters_.density_diffusion > 0.0;
+        if (diffusion && gradient) pair_loop<true, true>(k, list, n);
+        if (diffusion && !gradient) pair_loop<true, false>(k, list, n);
+        if (!diffusion && gradient) pair_loop<false, true>(k, list, n);
+        if (!diffusion && !gradient) pair_loop<false, false>(k, list, n);
       },
       kernel_);
   wall_loop(p, list, walls, lattice);

@@ -24,6 +24,7 @@ struct RateParameters {
   Vec3 gravity;
   double wall_min_distance = 0.0;  // floor of d_a in the ghost velocity factor, m
   double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
+  bool tangential_pressure_gradient = true;  // ghost pressure follows the fluid's gradient along the wall
 };
 
 class RateEvaluator {
@@ -36,7 +37,13 @@ class RateEvaluator {
   const Kernel& kernel() const { return kernel_; }
 
  private:
-  template <bool with_diffusion, class K>
+  // Sums of the renormalised pressure gradient at a wall particle (wall_loop).
+  struct GradientSums {
+    double G[3];
+    double M[6];
+  };
+
+  template <bool with_diffusion, bool with_gradient, class K>
   void pair_loop(const K& kernel, const NeighbourList& list, std::size_t n);
   void wall_loop(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
                  const GhostLattice& lattice);
@@ -47,6 +54,8 @@ class RateEvaluator {
   std::vector<PairInput> inputs_;
   std::vector<std::vector<PairRate>> thread_rates_;  // [0] is the result
   std::vector<std::size_t> thread_start_;
+  std::vector<std::int32_t> wall_index_;  // index among the wall particles, or -1
+  std::vector<std::vector<GradientSums>> thread_gradients_;  // [0] is the result
 };
 
 }  // namespace laden::sph

@@ -1,0 +1,106 @@
+// Throughput of the SPH fluid: a 3D water box at the paper's resolution
+// (h/dx = 1.5, cubic spline, Tait EOS with c = 20 m/s, Morris viscosity),
+// closed by no-slip ghost walls with an open top, under gravity, from a
+// hydrostatic start. Reports particle-steps per second and the resident
+// memory per particle. Args: particles (about 21,000 or 1,000,000), threads.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "lattice.hpp"
+#include "wcsph_solver.hpp"
+
+using namespace laden;
+using namespace laden::sph;
+
+namespace {
+
+double resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * 4096.0;
+}
+
+struct WaterBox {
+  Domain domain;
+  WcsphParameters parameters;
+  FluidParticles particles;
+};
+
+WaterBox water_box(long target) {
+  const double dx = 0.00533, h = 1.5 * dx, c = 20.0, g = 9.81;
+  // nx = ny, nz = nx - 1: 28 x 28 x 27 = 21,168; 100 x 100 x 100 for a million.
+  const int nx = static_cast<int>(std::lround(std::cbrt(static_cast<double>(target))));
+  const int nz = target >= 1000000 ? nx : nx - 1;
+  WaterBox box;
+  box.domain.dimension = 3;
+  box.domain.lo = Vec3{0, 0, 0};
+  box.domain.hi = Vec3{nx * dx, nx * dx, 1.5 * nz * dx};
+  const char* names[5] = {"xlo", "xhi", "ylo", "yhi", "zlo"};
+  for (int f = 0; f < 5; ++f) {
+    WallPlane w;
+    w.name = names[f];
+    w.point = (f % 2 == 0) ? box.domain.lo : box.domain.hi;
+    w.normal[f / 2] = (f % 2 == 0) ? 1.0 : -1.0;
+    box.domain.walls.push_back(w);
+  }
+  auto& p = box.parameters;
+  p.rates.eos = {1000.0, c, 7.0, 0.0};
+  p.rates.kinematic_viscosity = 1e-6;
+  p.rates.gravity = Vec3{0, 0, -g};
+  p.rates.wall_min_distance = 0.25 * dx;
+  p.spacing = dx;
+  p.neighbour_skin = 0.2 * h;
+  const auto points = fill_lattice({{box.domain.lo, Vec3{nx * dx, nx * dx, nz * dx}, dx}}, 3, nullptr);
+  for (const auto& pt : points) {
+    const double rho = p.rates.eos.density_at(1000.0 * g * (nz * dx - pt.position.z));
+    box.particles.add(pt.position, Vec3{}, rho, rho * pt.cell_volume);
+  }
+  return box;
+}
+
+void BM_SphWaterBox(benchmark::State& state) {
+  const long target = state.range(0);
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads);
+  const double before = resident_bytes();
+  WaterBox box = water_box(target);
+  const std::size_t n = box.particles.size();
+  WcsphSolver solver(box.parameters, make_kernel("cubic_spline", 1.5 * 0.00533, 3), box.domain,
+                     walls_from_domain(box.domain), std::move(box.particles));
+  solver.initialize();
+  for (int s = 0; s < 5; ++s) solver.advance(solver.stable_time_step());  // warm-up
+  const double memory = resident_bytes() - before;
+  const auto builds = solver.neighbour_builds();
+  for (auto _ : state) solver.advance(solver.stable_time_step());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bytes_per_particle"] = memory / static_cast<double>(n);
+  state.counters["pairs_per_particle"] = static_cast<double>(solver.neighbours().pair_count()) / n;
+  state.counters["list_builds"] = static_cast<double>(solver.neighbour_builds() - builds);
+}
+
+}  // namespace
+
+BENCHMARK(BM_SphWaterBox)
+    ->ArgNames({"particles", "threads"})
+    ->Args({21000, 1})
+    ->Args({21000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_SphWaterBox)
+    ->ArgNames({"particles", "threads"})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(10);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,151 @@
+// The paper's SPH validation cases run through the laden program, as a user
+// would, with the tolerances of issue 3 (never widened):
+//   poiseuille        rel. L2 error < 3% at 1.2, 6, 30 ms; wall slip < 2% of the centre velocity
+//   cylinder_lattice  steady (mean velocity changes < 0.5% over the last 10%); within 5% of
+//                     Sangani & Acrivos; cubic and quintic spline via --set
+//   hydrostatic       pressure within 2% of rho g z deeper than 2h
+// plus bit-exact restart and the exit codes of bad input and unstable runs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CaseRun {
+  int exit_code = -1;
+  fs::path out;
+  std::string output;
+  nlohmann::json summary;
+};
+
+CaseRun run_case(const std::string& name, const std::string& out_name, const std::vector<std::string>& sets,
+             const std::string& extra = "") {
+  CaseRun r;
+  r.out = fs::temp_directory_path() / "laden-sph-validation" / out_name;
+  fs::remove_all(r.out);
+  fs::create_directories(r.out.parent_path());
+  std::string command = std::string(LADEN_BINARY) + " run " + LADEN_SOURCE_DIR + "/cases/paper/" + name +
+                        ".toml --out " + r.out.string() + " --threads 1 " + extra;
+  for (const auto& s : sets) command += " --set '" + s + "'";
+  const fs::path log = r.out.string() + ".log";
+  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  r.output = text.str();
+  if (fs::exists(r.out / "summary.json")) r.summary = nlohmann::json::parse(std::ifstream(r.out / "summary.json"));
+  return r;
+}
+
+std::string first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(SphPaperCases, PoiseuilleMatchesMorrisSeries) {
+  const CaseRun r = run_case("poiseuille", "poiseuille", {});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& results = r.summary["results"];
+  ASSERT_EQ(results["profiles"].size(), 3u);
+  for (const auto& p : results["profiles"]) {
+    const double t = p["t"];
+    EXPECT_LT(p["rel_l2_error"].get<double>(), 0.03) << "t = " << t;
+    EXPECT_LT(p["wall_slip_ratio"].get<double>(), 0.02) << "t = " << t;
+    std::cout << "poiseuille t = " << t << " s: rel L2 error " << p["rel_l2_error"] << ", wall slip "
+              << p["wall_slip_ratio"] << "\n";
+  }
+  for (const char* f : {"profiles/u_t0.0012.csv", "profiles/u_t0.006.csv", "profiles/u_t0.03.csv"})
+    EXPECT_EQ(first_line(r.out / f), "y,u,u_exact") << f;
+  EXPECT_TRUE(fs::exists(r.out / "fluid.pvd"));
+  EXPECT_TRUE(fs::exists(r.out / "series.csv"));
+}
+
+class CylinderLattice : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CylinderLattice, SteadyMeanVelocityMatchesSanganiAcrivos) {
+  const CaseRun r = run_case("cylinder_lattice", "cylinder_lattice_" + GetParam(), {"sph.kernel=\"" + GetParam() + "\""});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& results = r.summary["results"];
+  EXPECT_EQ(results["kernel"], GetParam());
+  const double u = results["mean_velocity"], reference = results["reference_mean_velocity"];
+  std::cout << GetParam() << ": mean velocity " << u << " m/s, Sangani & Acrivos " << reference << " m/s ("
+            << 100 * (u - reference) / reference << "%), change over the last 10% "
+            << 100 * results["steady_change"].get<double>() << "%, max-min "
+            << 100 * results["steady_variation"].get<double>() << "%\n";
+  EXPECT_LT(results["steady_change"].get<double>(), 0.005);
+  EXPECT_LT(std::abs(u - reference) / reference, 0.05);
+  EXPECT_EQ(first_line(r.out / "profiles/cut1.csv"), "y,u");
+  EXPECT_EQ(first_line(r.out / "profiles/cut2.csv"), "y,u");
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, CylinderLattice, ::testing::Values("cubic_spline", "quintic_spline"));
+
+TEST(SphPaperCases, HydrostaticPressureFollowsRhoGZ) {
+  const CaseRun r = run_case("hydrostatic", "hydrostatic", {});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& results = r.summary["results"];
+  std::cout << "hydrostatic: max layer error " << results["max_relative_pressure_error"] << " over "
+            << results["layers_checked"] << " layers deeper than 2h\n";
+  EXPECT_LT(results["max_relative_pressure_error"].get<double>(), 0.02);
+  EXPECT_GE(results["layers_checked"].get<int>(), 15);
+  EXPECT_EQ(first_line(r.out / "profiles/pressure.csv"), "z,depth,p,p_hydrostatic");
+}
+
+TEST(SphPaperCases, RestartIsBitExact) {
+  const std::vector<std::string> common{"sph.analysis.times=[0.0012, 0.003]", "case.checkpoint_interval=0.003"};
+  auto whole = common;
+  whole.push_back("case.end_time=0.006");
+  const CaseRun a = run_case("poiseuille", "restart_whole", whole);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  auto half = common;
+  half.push_back("case.end_time=0.003");
+  const CaseRun b = run_case("poiseuille", "restart_half", half);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const CaseRun c = run_case("poiseuille", "restart_rest", whole, "--restart " + (b.out / "checkpoint.bin").string());
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  // The fluid's part of the final checkpoints (time, step, particles, rates,
+  // neighbour list, analysis) must agree byte for byte; the runner's frame
+  // counters before it legitimately differ.
+  const std::string whole_state = bytes(a.out / "checkpoint.bin"), restarted = bytes(c.out / "checkpoint.bin");
+  const auto tag_a = whole_state.find("sph-fluid"), tag_c = restarted.find("sph-fluid");
+  ASSERT_NE(tag_a, std::string::npos);
+  ASSERT_NE(tag_c, std::string::npos);
+  // 32 bytes before the tag: time, step count and last dt, then the tag's length.
+  EXPECT_TRUE(whole_state.substr(tag_a - 32) == restarted.substr(tag_c - 32));
+  EXPECT_EQ(a.summary["results"]["profiles"], c.summary["results"]["profiles"]);
+}
+
+TEST(SphPaperCases, UnknownKernelIsBadInput) {
+  const CaseRun r = run_case("poiseuille", "bad_kernel", {"sph.kernel=\"gaussian\""});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const char* name : {"cubic_spline", "quintic_spline", "wendland_c2"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
+}
+
+TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
+  // A sound speed far below the flow speed: the density guard must stop it.
+  const CaseRun r = run_case("poiseuille", "unstable", {"sph.sound_speed=0.01", "sph.dt.max=1e-5"});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("fluid particle"), std::string::npos) << r.output;
+}
