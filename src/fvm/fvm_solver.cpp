@@ -224,6 +224,11 @@ Vec3 FvmSolver::cell_velocity(int i, int j, int k) const {
 double FvmSolver::pressure(int i, int j, int k) const { return state_.pressure[grid_.at(i, j, k)]; }
 double FvmSolver::fluid_fraction(int i, int j, int k) const { return state_.fluid_fraction[grid_.at(i, j, k)]; }
 
+double FvmSolver::fluid_fraction_at(const Vec3& x) const {
+  const auto c = grid_.cell_of(x);
+  return fluid_fraction(c[0], c[1], c[2]);
+}
+
 Vec3 FvmSolver::velocity_at(const Vec3& x, VelocitySampling sampling) const {
   if (sampling == VelocitySampling::cell) {
     const auto c = grid_.cell_of(x);

@@ -91,6 +91,8 @@ class FvmSolver {
   double pressure(int i, int j, int k) const;
   double fluid_fraction(int i, int j, int k) const;
   Vec3 velocity_at(const Vec3& x, VelocitySampling sampling) const;
+  // eps of the cell containing x (the paper's eps_i for a particle at x).
+  double fluid_fraction_at(const Vec3& x) const;
   // max_c |V d(eps)/dt + sum_f A eps_f u_f| / max_c (sum_f A |eps_f u_f| + V |d(eps)/dt|)
   // for the last step (0 before the first).
   double continuity_residual() const;

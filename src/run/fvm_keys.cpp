@@ -1,5 +1,5 @@
-// The fvm.* keys of a case file (and coupling.drag, used by the porous zone).
-#include "drag_law.hpp"
+// The fvm.* keys of a case file. The porous zone also reads coupling.drag,
+// declared once for every method by coupling::declare_drag_keys.
 #include "fvm_simulation.hpp"
 #include "linear_solver.hpp"
 #include "convection_scheme.hpp"
@@ -46,8 +46,6 @@ void declare_fvm_keys(Schema& schema) {
   schema.vec3("fvm.porous_zone.hi", Vec3{}, "upper corner of the zone, m").optional();
   schema.real("fvm.porous_zone.fluid_fraction", 0.779, "fluid fraction eps of the zone").range(0.05, 1.0);
   schema.real("fvm.porous_zone.sphere_diameter", 0.004, "diameter of the spheres of the zone, m").positive();
-
-  coupling::declare_drag_keys(schema);
 }
 
 }  // namespace laden::run

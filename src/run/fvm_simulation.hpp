@@ -9,7 +9,8 @@
 
 namespace laden::run {
 
-// Declares every fvm.* key and coupling.drag. Reads, never declares, case.* and fluid.*.
+// Declares every fvm.* key. Reads, never declares, case.* and fluid.*; the
+// porous zone reads coupling.drag (coupling::declare_drag_keys, declared once).
 void declare_fvm_keys(Schema& schema);
 
 std::unique_ptr<Simulation> make_fvm_simulation(const Config& config, const Domain& domain, io::OutputDir& out);

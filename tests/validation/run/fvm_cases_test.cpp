@@ -7,6 +7,7 @@
 
 #include "case_keys.hpp"
 #include "domain.hpp"
+#include "drag_law.hpp"
 #include "errors.hpp"
 #include "fvm_simulation.hpp"
 
@@ -18,6 +19,7 @@ Schema fvm_schema() {
   declare_case_keys(schema);
   declare_domain_keys(schema);
   declare_fvm_keys(schema);
+  coupling::declare_drag_keys(schema);
   return schema;
 }
 
