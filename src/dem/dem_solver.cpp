@@ -28,6 +28,7 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (particles_.clump[i] == no_clump) particles_.position[i] = domain_.wrap(particles_.position[i]);
   wall_history_.assign(particles_.size() * walls_, Vec3{});
+  wall_touching_.assign(particles_.size() * walls_, 0);
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (!is_finite(particles_.position[i]) || !domain_.inside(particles_.position[i])) fail_position(i);
   rebuild_neighbours();
@@ -49,6 +50,11 @@ void DemSolver::rebuild_neighbours() {
     for (std::size_t i = 0; i < new_to_old.size(); ++i)
       for (std::size_t w = 0; w < walls_; ++w) moved[i * walls_ + w] = wall_history_[new_to_old[i] * walls_ + w];
     wall_history_.swap(moved);
+    std::vector<std::uint8_t>& flags = wall_touching_scratch_;
+    flags.resize(wall_touching_.size());
+    for (std::size_t i = 0; i < new_to_old.size(); ++i)
+      for (std::size_t w = 0; w < walls_; ++w) flags[i * walls_ + w] = wall_touching_[new_to_old[i] * walls_ + w];
+    wall_touching_.swap(flags);
   }
   clumps_.remap(neighbours_.old_to_new());
 }
@@ -74,10 +80,9 @@ void DemSolver::advance_step(double dt, double t_end) {
 
   // Opening half kick and drift of free spheres; guards; largest displacement
   // since the last neighbour build.
-  const auto reference = neighbours_.reference_position();
   const PeriodicBox& box = box_;
   struct Moved {
-    double max_move2 = 0.0;
+    double max_speed2 = 0.0;
     int bad = 0;
   };
   const Moved moved = reduce_chunks(
@@ -92,22 +97,20 @@ void DemSolver::advance_step(double dt, double t_end) {
             if (box.any_periodic) x = box.wrap(x);
             p.position[i] = x;
           }
-          const Vec3& x = p.position[i];
-          if (!box.inside(x)) m.bad = 1;  // also catches NaN (a NaN velocity shows here one step later)
-          const Vec3 d = box.any_periodic ? box.minimum_image(x - reference[i]) : x - reference[i];
-          m.max_move2 = std::max(m.max_move2, norm2(d));
+          if (!box.inside(p.position[i])) m.bad = 1;  // also catches NaN (a NaN velocity shows here one step later)
+          m.max_speed2 = std::max(m.max_speed2, norm2(p.velocity[i]));  // drift speed, clump members included
         }
         return m;
       },
-      [](Moved a, Moved b) { return Moved{std::max(a.max_move2, b.max_move2), a.bad | b.bad}; });
+      [](Moved a, Moved b) { return Moved{std::max(a.max_speed2, b.max_speed2), a.bad | b.bad}; });
   time_ = t_end;
   ++steps_;
   if (moved.bad)
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (!box_.inside(p.position[i])) fail_position(i);
 
-  const double trigger = 0.5 * settings_.skin;
-  if (moved.max_move2 > trigger * trigger) rebuild_neighbours();
+  neighbours_.add_travel(std::sqrt(moved.max_speed2) * dt);
+  if (neighbours_.needs_rebuild()) rebuild_neighbours();
 
   compute_forces(dt, half);
   if (!clumps_.empty()) {
@@ -185,14 +188,16 @@ template <class N, class D, class T>
 void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangential, double dt_history,
                               double half_kick) {
   ParticleStore& p = particles_;
-  const auto gather_start = neighbours_.gather_start();
-  const auto gather_entry = neighbours_.gather_entry();
+  const auto start = neighbours_.start();
+  const auto reverse_start = neighbours_.reverse_start();
+  const auto reverse_pair = neighbours_.reverse_pair();
   const Vec3* pair_force = neighbours_.pair_force().data();
   const Vec3* pair_cross = neighbours_.pair_n_cross_ft().data();
   const std::uint8_t* touching = neighbours_.touching().data();
   const double xi = gravity_factor();
   const Vec3 g = settings_.gravity;
-  const double rho_amb = settings_.ambient_density;
+  const double ambient_share = (1.0 - xi) * settings_.ambient_density;
+  const bool external = p.external_force_active;
   const std::size_t walls = walls_;
   const auto& planes = domain_.walls;
   const std::size_t max_contacts = settings_.max_contacts;
@@ -201,28 +206,41 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
   int bad = 0;  // 2: too many contacts
   for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
     const double ri = p.radius[i];
-    Vec3 f = p.external_force[i] + ramped_gravity_force(g, p.volume[i], p.density[i], rho_amb, xi);
+    // eq:f_g_damping as g [xi m + (1 - xi) V rho_amb].
+    double weight = xi * p.mass[i];
+    if (ambient_share != 0.0) weight += ambient_share * p.volume[i];
+    Vec3 f = g * weight;
+    if (external) f += p.external_force[i];
     Vec3 t;
     std::size_t contacts = 0;
-    for (std::uint32_t e = gather_start[i]; e < gather_start[i + 1]; ++e) {
-      const std::uint32_t k = gather_entry[e] >> 1;
-      if (gather_entry[e] & 1u)
-        f -= pair_force[k];
-      else
-        f += pair_force[k];
-      t -= ri * pair_cross[k];
+    Vec3 cross_sum;
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {  // pairs (i, j): force on i
+      f += pair_force[k];
+      cross_sum += pair_cross[k];
       contacts += touching[k];
     }
+    for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r) {  // pairs (j, i): opposite force
+      const std::uint32_t k = reverse_pair[r];
+      f -= pair_force[k];
+      cross_sum += pair_cross[k];
+      contacts += touching[k];
+    }
+    t -= ri * cross_sum;
     if (walls > 0 && !p.fixed[i]) {
-      const double m_eff = 1.0 / p.contact_inverse_mass[i];
       for (std::size_t wi = 0; wi < walls; ++wi) {
         const WallPlane& wall = planes[wi];
-        Vec3& history = wall_history_[i * walls + wi];
+        const std::size_t slot = i * walls + wi;
         const double overlap = ri - wall.signed_distance(p.position[i]);
         if (overlap <= 0.0) {
-          if (history != Vec3{}) history = Vec3{};
+          if (wall_touching_[slot]) {
+            wall_touching_[slot] = 0;
+            wall_history_[slot] = Vec3{};
+          }
           continue;
         }
+        wall_touching_[slot] = 1;
+        Vec3& history = wall_history_[slot];
+        const double m_eff = 1.0 / p.contact_inverse_mass[i];
         Vec3 wall_force, wall_cross;
         evaluate_contact(normal, damping, tangential, wall.normal, overlap, p.velocity[i] - wall.velocity,
                          ri * p.angular_velocity[i], m_eff, wall_mu_[wi], dt_history, history, wall_force, wall_cross);
@@ -248,10 +266,12 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
 
 std::size_t DemSolver::contacts_of(std::size_t i) const {
   std::size_t contacts = 0;
-  const auto gather_start = neighbours_.gather_start();
-  const auto gather_entry = neighbours_.gather_entry();
-  for (std::uint32_t e = gather_start[i]; e < gather_start[i + 1]; ++e)
-    contacts += neighbours_.touching()[gather_entry[e] >> 1];
+  const auto start = neighbours_.start();
+  const auto reverse_start = neighbours_.reverse_start();
+  const auto& touching = neighbours_.touching();
+  for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) contacts += touching[k];
+  for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r)
+    contacts += touching[neighbours_.reverse_pair()[r]];
   if (!particles_.fixed[i])
     for (const auto& wall : domain_.walls)
       if (particles_.radius[i] - wall.signed_distance(particles_.position[i]) > 0.0) ++contacts;

@@ -82,7 +82,7 @@ class DemSolver {
     particles_.visit_state(v);
     clumps_.visit_state(v);
     neighbours_.visit_state(v);
-    v(wall_history_);
+    v(wall_history_); v(wall_touching_);
   }
 
  private:
@@ -111,6 +111,7 @@ class DemSolver {
   std::vector<double> wall_mu_;
   std::vector<Vec3> wall_history_;  // sphere-major: [i * walls + w]
   std::vector<Vec3> wall_history_scratch_;
+  std::vector<std::uint8_t> wall_touching_, wall_touching_scratch_;
   bool any_periodic_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

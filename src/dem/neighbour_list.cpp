@@ -97,26 +97,18 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
   }
   });
   if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
-  reference_.assign(p.position.begin(), p.position.end());
-  build_gather(n);
+  travelled_ = 0.0;
+  build_reverse(n);
   ++rebuilds_;
 }
 
-void NeighbourList::build_gather(std::size_t n) {
-  gather_start_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      ++gather_start_[i + 1];
-      ++gather_start_[partner_[k] + 1];
-    }
-  for (std::size_t i = 0; i < n; ++i) gather_start_[i + 1] += gather_start_[i];
-  gather_entry_.resize(gather_start_[n]);
-  counts_.assign(gather_start_.begin(), gather_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      gather_entry_[counts_[i]++] = k << 1;
-      gather_entry_[counts_[partner_[k]]++] = (k << 1) | 1u;
-    }
+void NeighbourList::build_reverse(std::size_t n) {
+  reverse_start_.assign(n + 1, 0);
+  for (std::uint32_t j : partner_) ++reverse_start_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) reverse_start_[i + 1] += reverse_start_[i];
+  reverse_pair_.resize(partner_.size());
+  counts_.assign(reverse_start_.begin(), reverse_start_.end() - 1);
+  for (std::uint32_t k = 0; k < partner_.size(); ++k) reverse_pair_[counts_[partner_[k]]++] = k;
 }
 
 Vec3 NeighbourList::history_of(std::uint32_t a, std::uint32_t b) const {

@@ -4,8 +4,9 @@
 // the force loop runs over pairs without races and a per-particle gather sums
 // the results in a fixed order: results are bit-identical for any thread count.
 //
-// Rebuilt when any sphere moved more than half the skin since the last build
-// (LAMMPS-style). A rebuild can also sort the spheres by cell for memory
+// Rebuilt when any sphere may have moved more than half the skin since the
+// last build (LAMMPS-style criterion, bounded by the sum over steps of the
+// largest speed times dt, which needs no stored positions). A rebuild can also sort the spheres by cell for memory
 // locality; contact histories follow their pairs through the reordering.
 #pragma once
 #include <cstdint>
@@ -43,22 +44,25 @@ class NeighbourList {
   std::vector<std::uint8_t>& touching() { return touching_; }
   const std::vector<Vec3>& history() const { return history_; }
   const std::vector<std::uint8_t>& touching() const { return touching_; }
-  // Per-particle gather: entries (pair << 1 | second) of particle i are
-  // [gather_start[i], gather_start[i+1]); second = 1 when i is the partner j.
-  std::span<const std::uint32_t> gather_start() const { return gather_start_; }
-  std::span<const std::uint32_t> gather_entry() const { return gather_entry_; }
-  std::span<const Vec3> reference_position() const { return reference_; }
+  // Per-particle gather: particle i is the first of the pairs
+  // [start[i], start[i+1]) and the partner of the pairs reverse_pair[r] for r
+  // in [reverse_start[i], reverse_start[i+1]), in increasing pair order.
+  std::span<const std::uint32_t> reverse_start() const { return reverse_start_; }
+  std::span<const std::uint32_t> reverse_pair() const { return reverse_pair_; }
+  // Bound on the distance any sphere moved since the last build.
+  void add_travel(double distance) { travelled_ += distance; }
+  bool needs_rebuild() const { return travelled_ > 0.5 * skin_; }
 
   // Tangential history of the pair (a, b) by particle index, zero if absent.
   Vec3 history_of(std::uint32_t a, std::uint32_t b) const;
 
   template <class Visitor> void visit_state(Visitor&& v) {
     v(start_); v(partner_); v(history_); v(pair_force_); v(pair_n_cross_ft_); v(touching_);
-    v(gather_start_); v(gather_entry_); v(reference_); v(rebuilds_);
+    v(reverse_start_); v(reverse_pair_); v(travelled_); v(rebuilds_);
   }
 
  private:
-  void build_gather(std::size_t n);
+  void build_reverse(std::size_t n);
 
   Domain domain_;
   double skin_;
@@ -68,8 +72,8 @@ class NeighbourList {
   std::vector<std::uint32_t> start_, partner_;
   std::vector<Vec3> history_, pair_force_, pair_n_cross_ft_;
   std::vector<std::uint8_t> touching_;
-  std::vector<std::uint32_t> gather_start_, gather_entry_;
-  std::vector<Vec3> reference_;
+  std::vector<std::uint32_t> reverse_start_, reverse_pair_;
+  double travelled_ = 0.0;
   // Work arrays kept between rebuilds.
   std::vector<std::uint32_t> new_to_old_, old_to_new_, old_start_, old_partner_, counts_;
   std::vector<Vec3> old_history_;

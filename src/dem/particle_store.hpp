@@ -34,6 +34,7 @@ struct ParticleStore {
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<Vec3> force, torque;   // totals of the last force evaluation
   std::vector<Vec3> external_force;  // F_int of eq:sp_newton, filled by the coupling
+  bool external_force_active = false;  // set by whoever fills external_force
   std::vector<double> radius, density, volume, mass, moment_of_inertia;
   std::vector<double> inverse_mass, inverse_moment_of_inertia;  // of the sphere itself
   // 1/m of the body the sphere belongs to (its clump's mass for clump members),
@@ -58,7 +59,7 @@ struct ParticleStore {
     v(radius); v(density); v(volume); v(mass); v(moment_of_inertia); v(inverse_mass); v(inverse_moment_of_inertia);
     v(contact_inverse_mass);
     v(id); v(fixed); v(clump);
-    v(owned_); v(next_id_);
+    v(external_force_active); v(owned_); v(next_id_);
   }
 
  private:
