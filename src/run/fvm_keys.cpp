@@ -1,5 +1,6 @@
-// The fvm.* keys of a case file. The porous zone also reads coupling.drag,
-// declared once for every method by coupling::declare_drag_keys.
+// The fvm.* keys of a case file, and coupling.drag (the drag law of the
+// porous zone and of the coupled methods; declared here, once, for all).
+#include "drag_law.hpp"
 #include "fvm_simulation.hpp"
 #include "linear_solver.hpp"
 #include "convection_scheme.hpp"

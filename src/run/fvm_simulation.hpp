@@ -9,8 +9,8 @@
 
 namespace laden::run {
 
-// Declares every fvm.* key. Reads, never declares, case.* and fluid.*; the
-// porous zone reads coupling.drag (coupling::declare_drag_keys, declared once).
+// Declares every fvm.* key and coupling.drag (coupling::declare_drag_keys,
+// used by every method). Reads, never declares, case.* and fluid.*.
 void declare_fvm_keys(Schema& schema);
 
 std::unique_ptr<Simulation> make_fvm_simulation(const Config& config, const Domain& domain, io::OutputDir& out);

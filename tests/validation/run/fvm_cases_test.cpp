@@ -7,7 +7,6 @@
 
 #include "case_keys.hpp"
 #include "domain.hpp"
-#include "drag_law.hpp"
 #include "errors.hpp"
 #include "fvm_simulation.hpp"
 
@@ -18,8 +17,7 @@ Schema fvm_schema() {
   Schema schema;
   declare_case_keys(schema);
   declare_domain_keys(schema);
-  declare_fvm_keys(schema);
-  coupling::declare_drag_keys(schema);
+  declare_fvm_keys(schema);  // with coupling.drag
   return schema;
 }
 

@@ -11,7 +11,6 @@
 #include "case_keys.hpp"
 #include "checkpoint.hpp"
 #include "domain.hpp"
-#include "drag_law.hpp"
 #include "fvm_simulation.hpp"
 
 namespace laden::run {
@@ -21,8 +20,7 @@ Schema fvm_schema() {
   Schema schema;
   declare_case_keys(schema);
   declare_domain_keys(schema);
-  declare_fvm_keys(schema);
-  coupling::declare_drag_keys(schema);
+  declare_fvm_keys(schema);  // with coupling.drag
   return schema;
 }
 
