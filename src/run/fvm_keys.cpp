@@ -47,6 +47,8 @@ void declare_fvm_keys(Schema& schema) {
   schema.vec3("fvm.porous_zone.hi", Vec3{}, "upper corner of the zone, m").optional();
   schema.real("fvm.porous_zone.fluid_fraction", 0.779, "fluid fraction eps of the zone").range(0.05, 1.0);
   schema.real("fvm.porous_zone.sphere_diameter", 0.004, "diameter of the spheres of the zone, m").positive();
+
+  coupling::declare_drag_keys(schema);
 }
 
 }  // namespace laden::run
