@@ -4,6 +4,7 @@
 #include "dem_simulation.hpp"
 #include "domain.hpp"
 #include "fvm_simulation.hpp"
+#include "sph_dem_simulation.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::app {
@@ -15,13 +16,18 @@ Schema full_schema() {
   run::declare_dem_keys(schema);
   run::declare_sph_keys(schema);
   run::declare_fvm_keys(schema);
+  run::declare_sph_dem_keys(schema);
   return schema;
 }
 
 run::SimulationRegistry full_registry() {
   run::SimulationRegistry registry;
   registry.add("none", run::make_dem_simulation);
-  registry.add("sph", run::make_sph_simulation);
+  // SPH alone, or SPH coupled to the DEM when the case has solids.
+  registry.add("sph", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    return run::case_has_solids(config) ? run::make_sph_dem_simulation(config, domain, out)
+                                        : run::make_sph_simulation(config, domain, out);
+  });
   registry.add("fvm", run::make_fvm_simulation);
   return registry;
 }
