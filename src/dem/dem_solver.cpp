@@ -22,13 +22,10 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("DemSolver: time_step must be > 0");
   if (!(settings_.skin >= 0.0)) throw std::invalid_argument("DemSolver: skin must be >= 0");
   for (int a = 0; a < 3; ++a) any_periodic_ = any_periodic_ || domain_.periodic[a];
-  walls_ = domain_.walls.size();
   for (const auto& w : domain_.walls) wall_mu_.push_back(w.friction.value_or(settings_.wall_friction));
   clumps_.build(particles_, domain_);
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (particles_.clump[i] == no_clump) particles_.position[i] = domain_.wrap(particles_.position[i]);
-  wall_history_.assign(particles_.size() * walls_, Vec3{});
-  wall_touching_.assign(particles_.size() * walls_, 0);
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (!is_finite(particles_.position[i]) || !domain_.inside(particles_.position[i])) fail_position(i);
   rebuild_neighbours();
@@ -42,21 +39,7 @@ void DemSolver::rebuild_neighbours() {
   const int every = settings_.sort_interval;
   const bool sort = every > 0 && neighbours_.rebuild_count() % static_cast<std::size_t>(every) == 0;
   neighbours_.rebuild(particles_, sort);
-  if (!sort) return;
-  const auto new_to_old = neighbours_.new_to_old();
-  if (walls_ > 0) {
-    std::vector<Vec3>& moved = wall_history_scratch_;
-    moved.resize(wall_history_.size());
-    for (std::size_t i = 0; i < new_to_old.size(); ++i)
-      for (std::size_t w = 0; w < walls_; ++w) moved[i * walls_ + w] = wall_history_[new_to_old[i] * walls_ + w];
-    wall_history_.swap(moved);
-    std::vector<std::uint8_t>& flags = wall_touching_scratch_;
-    flags.resize(wall_touching_.size());
-    for (std::size_t i = 0; i < new_to_old.size(); ++i)
-      for (std::size_t w = 0; w < walls_; ++w) flags[i * walls_ + w] = wall_touching_[new_to_old[i] * walls_ + w];
-    wall_touching_.swap(flags);
-  }
-  clumps_.remap(neighbours_.old_to_new());
+  if (sort) clumps_.remap(neighbours_.old_to_new());
 }
 
 int DemSolver::advance(double interval) {
@@ -128,8 +111,8 @@ void DemSolver::compute_forces(double dt_history, double half_kick) {
       pair_forces<true>(normal, damping, tangential, dt_history);
     else
       pair_forces<false>(normal, damping, tangential, dt_history);
-    gather_forces(normal, damping, tangential, dt_history, half_kick);
   });
+  gather_forces(half_kick);
 }
 
 // Every candidate pair of the neighbour list: force on the lower index,
@@ -150,6 +133,14 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
   const double* inverse_mass = p.contact_inverse_mass.data();
   const double mu = settings_.friction;
   const PeriodicBox& box = box_;
+  const auto wall_start = neighbours_.wall_start();
+  const auto wall_index = neighbours_.wall_index();
+  Vec3* wall_history = neighbours_.wall_history().data();
+  Vec3* wall_force = neighbours_.wall_force().data();
+  Vec3* wall_cross = neighbours_.wall_n_cross_ft().data();
+  std::uint8_t* wall_touching = neighbours_.wall_touching().data();
+  const auto& planes = domain_.walls;
+  const double* wall_mu = wall_mu_.data();
   const auto n = static_cast<std::ptrdiff_t>(start.size()) - 1;
 
   for_chunks(n, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
@@ -178,15 +169,30 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
                        m_eff, mu, dt_history, history[k], pair_force[k], pair_cross[k]);
       touching[k] = 1;
     }
+    for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {  // wall n points into the domain
+      const WallPlane& wall = planes[wall_index[c]];
+      const double overlap = ri - wall.signed_distance(xi);
+      if (overlap <= 0.0) {
+        if (wall_touching[c]) {
+          wall_touching[c] = 0;
+          wall_history[c] = Vec3{};
+          wall_force[c] = Vec3{};
+          wall_cross[c] = Vec3{};
+        }
+        continue;
+      }
+      evaluate_contact(normal, damping, tangential, wall.normal, overlap, v[i] - wall.velocity, ri * w[i],
+                       1.0 / inverse_mass[i], wall_mu[wall_index[c]], dt_history, wall_history[c], wall_force[c],
+                       wall_cross[c]);
+      wall_touching[c] = 1;
+    }
   }
   });
 }
 
-// Per sphere: pair contributions in a fixed order, walls, gravity (eq:f_g_damping)
+// Per sphere: pair and wall contributions in a fixed order, gravity (eq:f_g_damping)
 // and the external force; then the closing half kick of free spheres.
-template <class N, class D, class T>
-void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangential, double dt_history,
-                              double half_kick) {
+void DemSolver::gather_forces(double half_kick) {
   ParticleStore& p = particles_;
   const auto start = neighbours_.start();
   const auto reverse_start = neighbours_.reverse_start();
@@ -198,8 +204,10 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
   const Vec3 g = settings_.gravity;
   const double ambient_share = (1.0 - xi) * settings_.ambient_density;
   const bool external = p.external_force_active;
-  const std::size_t walls = walls_;
-  const auto& planes = domain_.walls;
+  const auto wall_start = neighbours_.wall_start();
+  const Vec3* wall_force = neighbours_.wall_force().data();
+  const Vec3* wall_cross = neighbours_.wall_n_cross_ft().data();
+  const std::uint8_t* wall_touching = neighbours_.wall_touching().data();
   const std::size_t max_contacts = settings_.max_contacts;
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
   const int flags = reduce_chunks(n, 0, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
@@ -225,30 +233,12 @@ void DemSolver::gather_forces(const N& normal, const D& damping, const T& tangen
       cross_sum += pair_cross[k];
       contacts += touching[k];
     }
-    t -= ri * cross_sum;
-    if (walls > 0 && !p.fixed[i]) {
-      for (std::size_t wi = 0; wi < walls; ++wi) {
-        const WallPlane& wall = planes[wi];
-        const std::size_t slot = i * walls + wi;
-        const double overlap = ri - wall.signed_distance(p.position[i]);
-        if (overlap <= 0.0) {
-          if (wall_touching_[slot]) {
-            wall_touching_[slot] = 0;
-            wall_history_[slot] = Vec3{};
-          }
-          continue;
-        }
-        wall_touching_[slot] = 1;
-        Vec3& history = wall_history_[slot];
-        const double m_eff = 1.0 / p.contact_inverse_mass[i];
-        Vec3 wall_force, wall_cross;
-        evaluate_contact(normal, damping, tangential, wall.normal, overlap, p.velocity[i] - wall.velocity,
-                         ri * p.angular_velocity[i], m_eff, wall_mu_[wi], dt_history, history, wall_force, wall_cross);
-        f += wall_force;
-        t -= ri * wall_cross;
-        ++contacts;
-      }
+    for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {
+      f += wall_force[c];
+      cross_sum += wall_cross[c];
+      contacts += wall_touching[c];
     }
+    t -= ri * cross_sum;
     p.force[i] = f;
     p.torque[i] = t;
     if (contacts > max_contacts) bad |= 2;
@@ -272,9 +262,8 @@ std::size_t DemSolver::contacts_of(std::size_t i) const {
   for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) contacts += touching[k];
   for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r)
     contacts += touching[neighbours_.reverse_pair()[r]];
-  if (!particles_.fixed[i])
-    for (const auto& wall : domain_.walls)
-      if (particles_.radius[i] - wall.signed_distance(particles_.position[i]) > 0.0) ++contacts;
+  const auto wall_start = neighbours_.wall_start();
+  for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) contacts += neighbours_.wall_touching()[c];
   return contacts;
 }
 
@@ -292,15 +281,15 @@ ContactCounts DemSolver::contact_counts() const {
       const double ratio = (p.radius[i] + p.radius[j] - r) / std::min(p.radius[i], p.radius[j]);
       counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, ratio);
     }
-  for (std::size_t i = 0; i < p.owned(); ++i) {
-    if (p.fixed[i]) continue;
-    for (const auto& wall : domain_.walls) {
-      const double overlap = p.radius[i] - wall.signed_distance(p.position[i]);
-      if (overlap <= 0.0) continue;
+  const auto wall_start = neighbours_.wall_start();
+  const auto wall_index = neighbours_.wall_index();
+  for (std::size_t i = 0; i < p.owned(); ++i)
+    for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {
+      if (!neighbours_.wall_touching()[c]) continue;
       ++counts.walls;
+      const double overlap = p.radius[i] - domain_.walls[wall_index[c]].signed_distance(p.position[i]);
       counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, overlap / p.radius[i]);
     }
-  }
   return counts;
 }
 

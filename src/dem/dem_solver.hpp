@@ -73,8 +73,10 @@ class DemSolver {
   void set_ambient_density(double rho) { settings_.ambient_density = rho; }
 
   ContactCounts contact_counts() const;
-  // Tangential history of sphere i with wall w.
-  const Vec3& wall_history(std::size_t i, std::size_t w) const { return wall_history_[i * walls_ + w]; }
+  // Tangential history of sphere i with wall w (zero when not in contact).
+  Vec3 wall_history(std::size_t i, std::size_t w) const {
+    return neighbours_.wall_history_of(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
+  }
 
   // Every piece of state a bit-exact restart needs, in a fixed order.
   template <class Visitor> void visit_state(Visitor&& v) {
@@ -82,7 +84,6 @@ class DemSolver {
     particles_.visit_state(v);
     clumps_.visit_state(v);
     neighbours_.visit_state(v);
-    v(wall_history_); v(wall_touching_);
   }
 
  private:
@@ -93,8 +94,7 @@ class DemSolver {
   void compute_forces(double dt_history, double half_kick);
   template <bool Periodic, class N, class D, class T>
   void pair_forces(const N& normal, const D& damping, const T& tangential, double dt_history);
-  template <class N, class D, class T>
-  void gather_forces(const N& normal, const D& damping, const T& tangential, double dt_history, double half_kick);
+  void gather_forces(double half_kick);
   [[noreturn]] void fail_position(std::size_t i) const;
   [[noreturn]] void fail_velocity(std::size_t i) const;
   [[noreturn]] void fail_contacts(std::size_t i) const;
@@ -107,11 +107,7 @@ class DemSolver {
   ClumpSet clumps_;
   NeighbourList neighbours_;
   PeriodicBox box_;
-  std::size_t walls_ = 0;
   std::vector<double> wall_mu_;
-  std::vector<Vec3> wall_history_;  // sphere-major: [i * walls + w]
-  std::vector<Vec3> wall_history_scratch_;
-  std::vector<std::uint8_t> wall_touching_, wall_touching_scratch_;
   bool any_periodic_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

@@ -96,10 +96,50 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
     }
   }
   });
+  build_wall_candidates(p);
   if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
   travelled_ = 0.0;
   build_reverse(n);
   ++rebuilds_;
+}
+
+// Runs before the store is permuted: reads particle oi = new_to_old[i].
+void NeighbourList::build_wall_candidates(const ParticleStore& p) {
+  const std::size_t n = new_to_old_.size();
+  std::swap(old_wall_start_, wall_start_);
+  std::swap(old_wall_index_, wall_index_);
+  std::swap(old_wall_history_, wall_history_);
+  const bool had_list = old_wall_start_.size() == n + 1;
+  wall_start_.assign(n + 1, 0);
+  wall_index_.clear();
+  wall_history_.clear();
+  const auto& walls = domain_.walls;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t oi = new_to_old_[i];
+    if (!p.fixed[oi])
+      for (std::uint32_t w = 0; w < walls.size(); ++w) {
+        if (walls[w].signed_distance(p.position[oi]) >= p.radius[oi] + skin_) continue;
+        Vec3 h;
+        if (had_list)
+          for (std::uint32_t c = old_wall_start_[oi]; c < old_wall_start_[oi + 1]; ++c)
+            if (old_wall_index_[c] == w) h = old_wall_history_[c];
+        wall_index_.push_back(w);
+        wall_history_.push_back(h);
+      }
+    wall_start_[i + 1] = static_cast<std::uint32_t>(wall_index_.size());
+  }
+  const std::size_t candidates = wall_index_.size();
+  wall_force_.assign(candidates, Vec3{});
+  wall_n_cross_ft_.assign(candidates, Vec3{});
+  wall_touching_.assign(candidates, 0);
+  for (std::size_t c = 0; c < candidates; ++c) wall_touching_[c] = wall_history_[c] == Vec3{} ? 0 : 1;
+}
+
+Vec3 NeighbourList::wall_history_of(std::uint32_t i, std::uint32_t wall) const {
+  if (i + 1 >= wall_start_.size()) return {};
+  for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c)
+    if (wall_index_[c] == wall) return wall_history_[c];
+  return {};
 }
 
 void NeighbourList::build_reverse(std::size_t n) {

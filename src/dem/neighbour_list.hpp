@@ -56,13 +56,27 @@ class NeighbourList {
   // Tangential history of the pair (a, b) by particle index, zero if absent.
   Vec3 history_of(std::uint32_t a, std::uint32_t b) const;
 
+  // Sphere-wall candidates (free spheres within R + skin of a wall plane), in
+  // CSR form by sphere: [wall_start[i], wall_start[i+1]), each with its wall
+  // index, tangential history and force output.
+  std::span<const std::uint32_t> wall_start() const { return wall_start_; }
+  std::span<const std::uint32_t> wall_index() const { return wall_index_; }
+  std::vector<Vec3>& wall_history() { return wall_history_; }
+  std::vector<Vec3>& wall_force() { return wall_force_; }
+  std::vector<Vec3>& wall_n_cross_ft() { return wall_n_cross_ft_; }
+  std::vector<std::uint8_t>& wall_touching() { return wall_touching_; }
+  const std::vector<std::uint8_t>& wall_touching() const { return wall_touching_; }
+  Vec3 wall_history_of(std::uint32_t i, std::uint32_t wall) const;
+
   template <class Visitor> void visit_state(Visitor&& v) {
     v(start_); v(partner_); v(history_); v(pair_force_); v(pair_n_cross_ft_); v(touching_);
     v(reverse_start_); v(reverse_pair_); v(travelled_); v(rebuilds_);
+    v(wall_start_); v(wall_index_); v(wall_history_); v(wall_force_); v(wall_n_cross_ft_); v(wall_touching_);
   }
 
  private:
   void build_reverse(std::size_t n);
+  void build_wall_candidates(const ParticleStore& p);
 
   Domain domain_;
   double skin_;
@@ -74,9 +88,14 @@ class NeighbourList {
   std::vector<std::uint8_t> touching_;
   std::vector<std::uint32_t> reverse_start_, reverse_pair_;
   double travelled_ = 0.0;
+  std::vector<std::uint32_t> wall_start_, wall_index_;
+  std::vector<Vec3> wall_history_, wall_force_, wall_n_cross_ft_;
+  std::vector<std::uint8_t> wall_touching_;
   // Work arrays kept between rebuilds.
   std::vector<std::uint32_t> new_to_old_, old_to_new_, old_start_, old_partner_, counts_;
   std::vector<Vec3> old_history_;
+  std::vector<std::uint32_t> old_wall_start_, old_wall_index_;
+  std::vector<Vec3> old_wall_history_;
 };
 
 }  // namespace laden::dem

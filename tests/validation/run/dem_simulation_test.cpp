@@ -105,18 +105,26 @@ TEST(DemSimulation, RestartThroughACheckpointIsBitExact) {
 
 TEST(DemSimulation, OneAndTwoThreadsGiveTheSameBits) {
   // 1800 spheres: large enough for the loops to run on threads.
+  // Two jittered blocks thrown at each other: contacts within a few dozen steps.
   const Config config = parse(R"(
 [case]
-end_time = 0.01
+end_time = 0.002
 [domain]
 lo = [0.0, 0.0, 0.0]
-hi = [0.06, 0.06, 0.1]
+hi = [0.0492, 0.0492, 0.1]
 periodic = ["x", "y"]
 [[solids.blocks]]
-origin = [0.0025, 0.0025, 0.003]
-counts = [12, 12, 16]
-spacing = 0.005
+origin = [0.00205, 0.00205, 0.003]
+counts = [12, 12, 8]
+spacing = 0.0041
 jitter = 0.9
+[[solids.blocks]]
+origin = [0.00205, 0.00205, 0.0363]
+counts = [12, 12, 8]
+spacing = 0.0041
+jitter = 0.9
+seed = 2
+velocity = [0.0, 0.0, -1.0]
 [dem]
 kn = 2000.0
 )");
@@ -125,10 +133,10 @@ kn = 2000.0
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   auto one = make_dem_simulation(config, domain, out);
-  run_until(*one, 0.01);
+  run_until(*one, 0.002);
   omp_set_num_threads(2);
   auto two = make_dem_simulation(config, domain, out);
-  run_until(*two, 0.01);
+  run_until(*two, 0.002);
   omp_set_num_threads(threads);
   EXPECT_GT(one->series_values()[6], 0.0);  // contacts happened
   EXPECT_TRUE(saved_state(*one, fresh("one.bin")) == saved_state(*two, fresh("two.bin")));
