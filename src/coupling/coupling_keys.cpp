@@ -17,6 +17,10 @@ void declare_coupling_keys(Schema& s) {
   s.real("coupling.fluid_gravity_time", 0.0,
          "fluid.gravity acts on the fluid from this time on, s (an initialisation without body force before)")
       .non_negative();
+  s.string("coupling.kernel", "",
+           "kernel of the fluid-solid terms W_ai (eq:fluid-fraction, the sampling at solids, eq:f_int_S-F): "
+           "cubic_spline (eq:KernelSpline, the paper), quintic_spline, wendland_c2; empty: sph.kernel")
+      .one_of({"", "cubic_spline", "quintic_spline", "wendland_c2"});
   s.real("coupling.pair_skin", 0.2, "skin of the fluid-solid pair list, in units of sph.smoothing_length")
       .positive();
   s.boolean("coupling.fraction_matched_fill", true,
@@ -36,6 +40,7 @@ CouplingSettings coupling_settings_from_config(const Config& config, double smoo
   c.fluid_gravity_time = config.real("coupling.fluid_gravity_time");
   c.pair_skin = config.real("coupling.pair_skin") * smoothing_length;
   c.fraction_matched_fill = config.boolean("coupling.fraction_matched_fill");
+  c.kernel = config.string("coupling.kernel");
   return c;
 }
 

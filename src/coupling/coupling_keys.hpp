@@ -28,6 +28,7 @@ struct CouplingSettings {
   double fluid_gravity_time = 0.0;  // fluid.gravity acts from then on, s
   double pair_skin = 0.0;           // skin of the fluid-solid pair list, m
   bool fraction_matched_fill = true;
+  std::string kernel;               // kernel of W_ai; empty: the fluid's kernel
 };
 
 void declare_coupling_keys(Schema& schema);

@@ -73,7 +73,10 @@ class SphDemSimulation final : public Simulation, private CoupledProbe {
     solver_ = std::make_unique<sph::WcsphSolver>(case_.parameters, case_.kernel, domain, case_.walls, std::move(fluid));
 
     auto drag = coupling::make_drag_law_registry().make(config.string("coupling.drag"), config);
-    coupling_ = std::make_unique<coupling::SphSolidCoupling>(case_.kernel, domain, settings_, std::move(drag),
+    const sph::Kernel coupling_kernel =
+        settings_.kernel.empty() ? case_.kernel
+                                 : sph::make_kernel(settings_.kernel, case_.smoothing_length, domain.dimension);
+    coupling_ = std::make_unique<coupling::SphSolidCoupling>(coupling_kernel, domain, settings_, std::move(drag),
                                                               case_.reference_density, case_.dynamic_viscosity);
     coupling_->update_fluid_fraction(solver_->particles(), dem_->particles());
     apply_fluid_fraction();
@@ -234,6 +237,7 @@ class SphDemSimulation final : public Simulation, private CoupledProbe {
     results["coupling_mode"] = coupling::to_string(settings_.mode);
     results["drag_law"] = coupling_->drag().name();
     results["kernel"] = sph::kernel_name(case_.kernel);
+    results["coupling_kernel"] = settings_.kernel.empty() ? sph::kernel_name(case_.kernel) : settings_.kernel;
     results["dem_substeps"] = substeps_;
     results["fluid_solid_pair_builds"] = coupling_->pairs().builds();
     if (analysis_) analysis_->finish(*this, out, results);

@@ -1,0 +1,79 @@
+// Validation of the coupled SPH-DEM cases against the force balances of the
+// paper (summary.json: the analytic values are computed with the drag as the
+// coupling applies it). The suite runs the paper's case files at reduced
+// cost, with the tolerances of the issue held:
+//   single_particle: fluid dx = 8 mm, h = 12 mm (about 2400 particles), 0.1 s
+//     settling; one-way terminal velocity within 1% of the analytic value for
+//     d = 2, 4, 8 mm; for d = 8 mm two-way is slower than one-way.
+//   porous_block_settling: a 7 x 7 x 10 block in a periodic column 7 sphere
+//     spacings wide (the same force balance per unit area), 10 cm above the
+//     bottom, 0.5 s held; settling velocity within 3% of
+//     analytic_settling_velocity_measured, mean pressure difference within 5%
+//     of the analytic value.
+// Full-size runs: sph_dem_driver_test.cpp (disabled in ctest).
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "sph_dem_case_runner.hpp"
+
+namespace laden::test {
+namespace {
+
+const std::vector<std::string> reduced_single_particle{
+    "sph.spacing=0.008", "sph.smoothing_length=0.012", "sph.settling.duration=0.1", "coupling.release_time=0.1",
+    "case.end_time=0.9", "case.output_interval=0.0"};
+
+nlohmann::json single_particle(double diameter, const std::string& mode) {
+  static std::map<std::string, nlohmann::json> cache;
+  const std::string key = std::to_string(diameter) + mode;
+  if (!cache.count(key)) {
+    auto overrides = reduced_single_particle;
+    overrides.push_back("solids.diameter=" + std::to_string(diameter));
+    overrides.push_back("coupling.mode=" + mode);
+    const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_single_" + key);
+    cache[key] = run_coupled_case(paper_case("single_particle"), overrides, out);
+  }
+  return cache[key];
+}
+
+class SphDemSingleParticle : public ::testing::TestWithParam<double> {};
+
+TEST_P(SphDemSingleParticle, OneWayTerminalVelocityWithinOnePercentOfAnalytic) {
+  const auto s = single_particle(GetParam(), "one-way");
+  ASSERT_EQ(s["exit_code"], 0);
+  const auto& r = s["results"];
+  const double v = r["terminal_velocity"], analytic = r["analytic_terminal_velocity"];
+  EXPECT_NEAR(v, analytic, 0.01 * analytic) << "eps at the particle " << r["fluid_fraction_at_particle"];
+  EXPECT_TRUE(r["reached_clearance"].get<bool>()) << "the fall ended before the bottom clearance";
+}
+
+INSTANTIATE_TEST_SUITE_P(Diameters, SphDemSingleParticle, ::testing::Values(0.002, 0.004, 0.008));
+
+TEST(SphDemSingleParticleTwoWay, EightMillimetreSphereSettlesSlowerThanOneWay) {
+  const auto one = single_particle(0.008, "one-way"), two = single_particle(0.008, "two-way");
+  ASSERT_EQ(one["exit_code"], 0);
+  ASSERT_EQ(two["exit_code"], 0);
+  EXPECT_LT(two["results"]["terminal_velocity"].get<double>(), one["results"]["terminal_velocity"].get<double>());
+}
+
+TEST(SphDemPorousBlockSettling, VelocityAndPressureDifferenceMatchTheForceBalance) {
+  const double width = 7 * 0.00533;
+  const std::string w = std::to_string(width);
+  const std::vector<std::string> overrides{
+      "domain.hi=[" + w + ", " + w + ", 0.24]", "sph.fill[0].hi=[" + w + ", " + w + ", 0.1834]",
+      "solids.blocks[0].counts=[7, 7, 10]", "solids.blocks[0].origin=[0.002665, 0.002665, 0.102]",
+      "coupling.release_time=0.5", "sph.settling.duration=0.3", "coupling.analysis.levels=[0.01, 0.155]",
+      "coupling.analysis.steady_after=0.8", "case.end_time=2.4", "case.output_interval=0.0"};
+  const auto out = std::filesystem::temp_directory_path() / "laden_sph_dem_block_settling";
+  const auto s = run_coupled_case(paper_case("porous_block_settling"), overrides, out);
+  ASSERT_EQ(s["exit_code"], 0);
+  const auto& r = s["results"];
+  const double v = r["settling_velocity"], v_measured = r["analytic_settling_velocity_measured"];
+  EXPECT_NEAR(v, v_measured, 0.03 * v_measured);
+  const double dp = r["pressure_difference_mean"], dp_analytic = r["pressure_difference_analytic"];
+  EXPECT_NEAR(dp, dp_analytic, 0.05 * dp_analytic);
+}
+
+}  // namespace
+}  // namespace laden::test
