@@ -100,17 +100,17 @@ struct LinearCoulombTangential {
 };
 
 // One contact. relative_velocity = v_i - v_j (centres); spin = R_i w_i + R_j w_j;
-// mu: Coulomb coefficient of this contact; m_eff: effective mass. Writes the
-// force on i and n x F_t (the torque on a partner of radius R is -R n x F_t)
-// straight into their destinations, and returns the signed normal force.
-template <class Normal, class Damping, class Tangential>
-[[gnu::always_inline]] inline double evaluate_contact(const Normal& normal, const Damping& damping,
-                                                      const Tangential& tangential, const Vec3& n, double overlap,
-                                                      const Vec3& relative_velocity, const Vec3& spin, double m_eff,
-                                                      double mu, double dt, Vec3& history, Vec3& force,
-                                                      Vec3& n_cross_ft) {
+// cn: normal damping coefficient of this pair (Damping::coefficient, fixed per
+// pair, so the loops compute it once per neighbour-list build); mu: Coulomb
+// coefficient. Writes the force on i and n x F_t (the torque on a partner of
+// radius R is -R n x F_t) straight into their destinations, and returns the
+// signed normal force.
+template <class Normal, class Tangential>
+[[gnu::always_inline]] inline double evaluate_contact(const Normal& normal, const Tangential& tangential,
+                                                      const Vec3& n, double overlap, const Vec3& relative_velocity,
+                                                      const Vec3& spin, double cn, double mu, double dt,
+                                                      Vec3& history, Vec3& force, Vec3& n_cross_ft) {
   const double vn = dot(relative_velocity, n);
-  const double cn = damping.coefficient(normal.stiffness(), m_eff);
   const double fn = normal.force(overlap) - cn * vn;
   if constexpr (Tangential::has_history) {
     const Vec3 vt = relative_velocity - vn * n - cross(spin, n);

@@ -40,6 +40,23 @@ void DemSolver::rebuild_neighbours() {
   const bool sort = every > 0 && neighbours_.rebuild_count() % static_cast<std::size_t>(every) == 0;
   neighbours_.rebuild(particles_, sort);
   if (sort) clumps_.remap(neighbours_.old_to_new());
+  // Normal damping coefficient of each candidate contact, from the effective mass.
+  const ParticleStore& p = particles_;
+  const auto start = neighbours_.start();
+  const auto partner = neighbours_.partner();
+  const auto wall_start = neighbours_.wall_start();
+  pair_damping_.resize(neighbours_.pair_count());
+  wall_damping_.resize(neighbours_.wall_index().size());
+  model_.visit([&](const auto& normal, const auto& damping, const auto&) {
+    const double kn = normal.stiffness();
+    for (std::size_t i = 0; i + 1 < start.size(); ++i) {
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k)
+        pair_damping_[k] = damping.coefficient(
+            kn, 1.0 / (p.contact_inverse_mass[i] + p.contact_inverse_mass[partner[k]]));
+      for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c)
+        wall_damping_[c] = damping.coefficient(kn, 1.0 / p.contact_inverse_mass[i]);
+    }
+  });
 }
 
 int DemSolver::advance(double interval) {
@@ -107,18 +124,19 @@ void DemSolver::advance_step(double dt, double t_end) {
 
 void DemSolver::compute_forces(double dt_history, double half_kick) {
   model_.visit([&](const auto& normal, const auto& damping, const auto& tangential) {
+    (void)damping;  // folded into the per-pair coefficients at each rebuild
     if (any_periodic_)
-      pair_forces<true>(normal, damping, tangential, dt_history);
+      pair_forces<true>(normal, tangential, dt_history);
     else
-      pair_forces<false>(normal, damping, tangential, dt_history);
+      pair_forces<false>(normal, tangential, dt_history);
   });
   gather_forces(half_kick);
 }
 
 // Every candidate pair of the neighbour list: force on the lower index,
 // n x F_t for the torques, and the updated tangential history.
-template <bool Periodic, class N, class D, class T>
-void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangential, double dt_history) {
+template <bool Periodic, class N, class T>
+void DemSolver::pair_forces(const N& normal, const T& tangential, double dt_history) {
   const ParticleStore& p = particles_;
   const auto start = neighbours_.start();
   const auto partner = neighbours_.partner();
@@ -130,7 +148,8 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
   const Vec3* v = p.velocity.data();
   const Vec3* w = p.angular_velocity.data();
   const double* radius = p.radius.data();
-  const double* inverse_mass = p.contact_inverse_mass.data();
+  const double* pair_damping = pair_damping_.data();
+  const double* wall_damping = wall_damping_.data();
   const double mu = settings_.friction;
   const PeriodicBox& box = box_;
   const auto wall_start = neighbours_.wall_start();
@@ -164,9 +183,8 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
       }
       const double r = std::sqrt(r2);
       const Vec3 normal_dir = r > 0.0 ? d * (1.0 / r) : Vec3{0.0, 0.0, 1.0};
-      const double m_eff = 1.0 / (inverse_mass[i] + inverse_mass[j]);
-      evaluate_contact(normal, damping, tangential, normal_dir, reach - r, v[i] - v[j], ri * w[i] + radius[j] * w[j],
-                       m_eff, mu, dt_history, history[k], pair_force[k], pair_cross[k]);
+      evaluate_contact(normal, tangential, normal_dir, reach - r, v[i] - v[j], ri * w[i] + radius[j] * w[j],
+                       pair_damping[k], mu, dt_history, history[k], pair_force[k], pair_cross[k]);
       touching[k] = 1;
     }
     for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {  // wall n points into the domain
@@ -181,9 +199,8 @@ void DemSolver::pair_forces(const N& normal, const D& damping, const T& tangenti
         }
         continue;
       }
-      evaluate_contact(normal, damping, tangential, wall.normal, overlap, v[i] - wall.velocity, ri * w[i],
-                       1.0 / inverse_mass[i], wall_mu[wall_index[c]], dt_history, wall_history[c], wall_force[c],
-                       wall_cross[c]);
+      evaluate_contact(normal, tangential, wall.normal, overlap, v[i] - wall.velocity, ri * w[i], wall_damping[c],
+                       wall_mu[wall_index[c]], dt_history, wall_history[c], wall_force[c], wall_cross[c]);
       wall_touching[c] = 1;
     }
   }

@@ -84,6 +84,7 @@ class DemSolver {
     particles_.visit_state(v);
     clumps_.visit_state(v);
     neighbours_.visit_state(v);
+    v(pair_damping_); v(wall_damping_);
   }
 
  private:
@@ -92,8 +93,8 @@ class DemSolver {
   // Contact, gravity and external forces at the current state; with
   // half_kick > 0 also the closing half kick of free spheres.
   void compute_forces(double dt_history, double half_kick);
-  template <bool Periodic, class N, class D, class T>
-  void pair_forces(const N& normal, const D& damping, const T& tangential, double dt_history);
+  template <bool Periodic, class N, class T>
+  void pair_forces(const N& normal, const T& tangential, double dt_history);
   void gather_forces(double half_kick);
   [[noreturn]] void fail_position(std::size_t i) const;
   [[noreturn]] void fail_velocity(std::size_t i) const;
@@ -107,6 +108,7 @@ class DemSolver {
   ClumpSet clumps_;
   NeighbourList neighbours_;
   PeriodicBox box_;
+  std::vector<double> pair_damping_, wall_damping_;  // c_n per candidate contact
   std::vector<double> wall_mu_;
   bool any_periodic_ = false;
   double time_ = 0.0;
