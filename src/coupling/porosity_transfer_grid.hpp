@@ -9,7 +9,9 @@
 // sub-cells at a time: the chord of the row is computed, and the run of
 // sub-cells it covers is set as a bit mask in that cell's sub-cell bitmap.
 // Bitmaps exist only for cells a sphere touches. Periodic axes wrap; on a
-// bounded axis the part of a sphere outside the box is dropped.
+// bounded axis the part of a sphere outside the box is dropped. Spheres are
+// marked in parallel (OpenMP, atomic OR into the bitmaps, allocated first in
+// a serial pass), so the result does not depend on the thread count.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -37,7 +39,18 @@ class PorosityTransferGrid {
   std::size_t cell_id(int i, int j, int k) const { return (std::size_t(k) * cells_[1] + j) * cells_[0] + i; }
 
  private:
-  std::uint64_t* row_bits(std::size_t cell, int sy, int sz);
+  struct SphereBox {
+    Vec3 centre;       // wrapped into the box on periodic axes
+    double radius;
+    std::int64_t first[3], last[3];  // sub-cell index range (unwrapped on periodic axes)
+    bool empty;
+  };
+  SphereBox sphere_box(const Vec3& centre, double radius) const;
+  void allocate_cells(const SphereBox& box);
+  std::uint64_t* row_bits(std::size_t cell, int sy, int sz);  // the cell's bitmap must exist
+  template <bool atomic>
+  void mark_sphere(const SphereBox& box);
+  template <bool atomic>
   void mark_run(std::int64_t gx0, std::int64_t gx1, int cy, int sy, int cz, int sz);
 
   Vec3 lo_;
@@ -52,6 +65,7 @@ class PorosityTransferGrid {
   std::vector<std::size_t> touched_;         // cells with a bitmap, in order of first touch
   std::vector<std::uint64_t> pool_;          // bitmaps of the touched cells
   std::vector<std::uint32_t> marked_;
+  std::vector<SphereBox> boxes_;
 };
 
 }  // namespace laden::coupling
