@@ -1,0 +1,70 @@
+#include "fvm_solid_coupling.hpp"
+
+namespace laden::coupling {
+
+FvmSolidCoupling::FvmSolidCoupling(const fvm::Grid& grid, int subcells_per_axis, fvm::VelocitySampling sampling,
+                                   std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity)
+    : grid_(grid),
+      transfer_(grid.lo(), grid.hi(), grid.cells(), {grid.periodic(0), grid.periodic(1), grid.periodic(2)},
+                subcells_per_axis),
+      sampling_(sampling),
+      drag_(std::move(drag)),
+      fluid_fraction_(grid.cell_count(), 1.0) {
+  physics_.fluid_density = fluid_density;
+  physics_.fluid_viscosity = fluid_viscosity;
+}
+
+void FvmSolidCoupling::update_fluid_fraction(const dem::ParticleStore& solids) {
+  const std::size_t n = solids.owned();
+  centres_.assign(solids.position.begin(), solids.position.begin() + n);
+  radii_.assign(solids.radius.begin(), solids.radius.begin() + n);
+  transfer_.compute(centres_, radii_, fluid_fraction_);
+}
+
+void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleStore& solids, const Vec3& gravity_now) {
+  const std::size_t n = solids.owned();
+  physics_.gravity = gravity_now;
+  samples_.resize(n);
+  interactions_.resize(n);
+  cell_of_solid_.resize(n);
+  coefficient_.resize(n);
+  solid_velocity_.assign(solids.velocity.begin(), solids.velocity.begin() + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = solids.position[i];
+    const auto ijk = grid_.cell_of(x);
+    const std::size_t c = grid_.cell_id(ijk[0], ijk[1], ijk[2]);
+    cell_of_solid_[i] = c;
+    FluidAtSolid& s = samples_[i];
+    s.in_fluid = true;
+    s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
+    s.fluid_velocity = fluid.velocity_at(x, sampling_);
+    const double d = 2.0 * solids.radius[i];
+    interactions_[i] = interaction_force(*drag_, s, solids.velocity[i], d, solids.volume[i], physics_);
+    DragInput in;
+    in.relative_velocity = s.fluid_velocity - solids.velocity[i];
+    in.diameter = d;
+    in.fluid_fraction = s.fluid_fraction;
+    in.fluid_density = physics_.fluid_density;
+    in.fluid_viscosity = physics_.fluid_viscosity;
+    coefficient_[i] = drag_->evaluate(in).coefficient;
+  }
+}
+
+void FvmSolidCoupling::momentum_source(std::vector<Vec3>& S, std::vector<double>& K) const {
+  const double inverse_volume = 1.0 / grid_.cell_volume();
+  S.assign(grid_.cell_count(), Vec3{});
+  K.assign(grid_.cell_count(), 0.0);
+  for (std::size_t i = 0; i < cell_of_solid_.size(); ++i) {
+    const std::size_t c = cell_of_solid_[i];
+    K[c] += coefficient_[i] * inverse_volume;
+    S[c] += coefficient_[i] * inverse_volume * solid_velocity_[i];
+  }
+}
+
+Vec3 FvmSolidCoupling::total_drag() const {
+  Vec3 sum;
+  for (const auto& s : interactions_) sum += s.drag;
+  return sum;
+}
+
+}  // namespace laden::coupling

@@ -1,0 +1,65 @@
+// DEM-FVM coupling on the Cartesian grid (paper, sections "Mesh-based model"
+// and "Fluid-solid interaction"):
+//   - eps per cell from the transfer grid (porosity_transfer_grid.hpp) for
+//     the solids where they are now;
+//   - at each sphere: eps_i of the cell that contains its centre, and u_f,i
+//     of that cell (the paper) or trilinear (fvm.velocity_sampling);
+//   - F_D from the drag law and F_int = F_D / eps_i - V_i rho_f g on the
+//     solid (interaction_force.hpp, shared with the SPH side);
+//   - the fluid's source of eq:fvm_momentum, f_int per cell = sum_i F_D,i / V_c
+//     over the spheres whose centre is in the cell, split as
+//     -f_int = S - K u with K_c = sum beta_i / V_c, S_c = sum beta_i v_i / V_c
+//     (F_D = beta (u_f - v), the implicit part as OpenFOAM's forceSuSp).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "drag_law.hpp"
+#include "fvm_solver.hpp"
+#include "interaction_force.hpp"
+#include "particle_store.hpp"
+#include "porosity_transfer_grid.hpp"
+
+namespace laden::coupling {
+
+class FvmSolidCoupling {
+ public:
+  FvmSolidCoupling(const fvm::Grid& grid, int subcells_per_axis, fvm::VelocitySampling sampling,
+                   std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity);
+
+  // eps per cell (compact) from the transfer grid for the owned solids.
+  void update_fluid_fraction(const dem::ParticleStore& solids);
+  const std::vector<double>& fluid_fraction() const { return fluid_fraction_; }
+  void restore_fluid_fraction(std::vector<double> eps) { fluid_fraction_ = std::move(eps); }
+
+  // eps_i (from fluid_fraction()) and u_f,i (from the fluid) at every owned
+  // solid, then F_D and F_int with the gravity acting on the fluid now.
+  void sample(const fvm::FvmSolver& fluid, const dem::ParticleStore& solids, const Vec3& gravity_now);
+  const std::vector<FluidAtSolid>& samples() const { return samples_; }
+  const std::vector<SolidInteraction>& interactions() const { return interactions_; }
+
+  // -f_int of eq:fvm_momentum from the last sample(), per cell (compact).
+  void momentum_source(std::vector<Vec3>& explicit_force_density, std::vector<double>& implicit_coefficient) const;
+  // sum_i F_D,i of the last sample() (the fluid receives minus this).
+  Vec3 total_drag() const;
+
+  const DragLaw& drag() const { return *drag_; }
+  const PorosityTransferGrid& transfer_grid() const { return transfer_; }
+
+ private:
+  fvm::Grid grid_;
+  PorosityTransferGrid transfer_;
+  fvm::VelocitySampling sampling_;
+  std::unique_ptr<DragLaw> drag_;
+  InteractionPhysics physics_;
+  std::vector<double> fluid_fraction_;
+  std::vector<Vec3> centres_;
+  std::vector<double> radii_;
+  std::vector<FluidAtSolid> samples_;
+  std::vector<SolidInteraction> interactions_;
+  std::vector<std::size_t> cell_of_solid_;  // cell containing each solid at the last sample()
+  std::vector<double> coefficient_;         // beta_i of the last sample()
+  std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
+};
+
+}  // namespace laden::coupling

@@ -1,0 +1,58 @@
+#include "fvm_dem_slab.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace laden::run {
+
+namespace {
+
+// Cell index along an axis, with the other two indices (b, c) of the cross-section.
+std::array<int, 3> cell_index(int axis, int along, int b, int c) {
+  std::array<int, 3> ijk{};
+  ijk[axis] = along;
+  ijk[(axis + 1) % 3] = b;
+  ijk[(axis + 2) % 3] = c;
+  return ijk;
+}
+
+}  // namespace
+
+Vec3 fvm_slab_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level, double thickness) {
+  const fvm::Grid& grid = fluid.grid();
+  const double h = grid.h(axis), lo = grid.lo()[axis];
+  const double s0 = level - 0.5 * thickness, s1 = level + 0.5 * thickness;
+  const int b_axis = (axis + 1) % 3, c_axis = (axis + 2) % 3;
+  Vec3 sum;
+  double weight = 0.0;
+  for (int k = 0; k < grid.n(axis); ++k) {
+    const double overlap = std::min(s1, lo + (k + 1) * h) - std::max(s0, lo + k * h);
+    if (overlap <= 0.0) continue;
+    for (int b = 0; b < grid.n(b_axis); ++b)
+      for (int c = 0; c < grid.n(c_axis); ++c) {
+        const auto ijk = cell_index(axis, k, b, c);
+        sum += overlap * fluid.cell_velocity(ijk[0], ijk[1], ijk[2]);
+        weight += overlap;
+      }
+  }
+  return weight > 0.0 ? sum / weight : Vec3{};
+}
+
+double fvm_plane_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level) {
+  const fvm::Grid& grid = fluid.grid();
+  const int n = grid.n(axis);
+  const double s = (level - grid.lo()[axis]) / grid.h(axis) - 0.5;  // in cell-centre units
+  const int k0 = std::clamp(static_cast<int>(std::floor(s)), 0, n - 1);
+  const int k1 = std::min(k0 + 1, n - 1);
+  const double w = std::clamp(s - k0, 0.0, 1.0);
+  const int b_axis = (axis + 1) % 3, c_axis = (axis + 2) % 3;
+  double sum = 0.0;
+  for (int b = 0; b < grid.n(b_axis); ++b)
+    for (int c = 0; c < grid.n(c_axis); ++c) {
+      const auto i0 = cell_index(axis, k0, b, c), i1 = cell_index(axis, k1, b, c);
+      sum += (1.0 - w) * fluid.pressure(i0[0], i0[1], i0[2]) + w * fluid.pressure(i1[0], i1[1], i1[2]);
+    }
+  return sum / (double(grid.n(b_axis)) * grid.n(c_axis));
+}
+
+}  // namespace laden::run
