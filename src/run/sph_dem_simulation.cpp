@@ -137,6 +137,7 @@ class SphDemSimulation final : public Simulation, private CoupledProbe {
       auto& solids = dem_->particles();
       const auto& interaction = coupling_->interactions();
       for (std::size_t i = 0; i < solids.owned(); ++i) solids.external_force[i] = interaction[i].interaction;
+      solids.external_force_active = true;
       substeps_ += dem_->advance(dt);
     }
     // The fluid sees the solids where they are now.
