@@ -2,6 +2,29 @@
 
 namespace laden::coupling {
 
+namespace {
+
+// Interstitial velocity of a cell consistent with its mass fluxes: per axis,
+// the mean of the superficial face velocities eps_f u_f divided by eps_c (on
+// the staggered grid the plain face average would give a sphere in a cell
+// next to an eps jump a velocity that is not its flux through the cell over eps_c).
+Vec3 cell_interstitial_velocity(const fvm::FvmSolver& fluid, const std::array<int, 3>& c) {
+  Vec3 u;
+  const double eps_c = fluid.fluid_fraction(c[0], c[1], c[2]);
+  for (int a = 0; a < 3; ++a) {
+    std::array<int, 3> lo = c, hi = c;
+    lo[a] -= 1, hi[a] += 1;
+    const double eps_lo = 0.5 * (eps_c + fluid.fluid_fraction(lo[0], lo[1], lo[2]));
+    const double eps_hi = 0.5 * (eps_c + fluid.fluid_fraction(hi[0], hi[1], hi[2]));
+    const double u_lo = fluid.face_velocity(a, c[0], c[1], c[2]);
+    const double u_hi = fluid.face_velocity(a, c[0] + (a == 0), c[1] + (a == 1), c[2] + (a == 2));
+    u[a] = 0.5 * (eps_lo * u_lo + eps_hi * u_hi) / eps_c;
+  }
+  return u;
+}
+
+}  // namespace
+
 FvmSolidCoupling::FvmSolidCoupling(const fvm::Grid& grid, int subcells_per_axis, fvm::VelocitySampling sampling,
                                    std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity)
     : grid_(grid),
@@ -37,7 +60,8 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
     FluidAtSolid& s = samples_[i];
     s.in_fluid = true;
     s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
-    s.fluid_velocity = fluid.velocity_at(x, sampling_);
+    s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? cell_interstitial_velocity(fluid, ijk)
+                                                                : fluid.velocity_at(x, sampling_);
     const double d = 2.0 * solids.radius[i];
     interactions_[i] = interaction_force(*drag_, s, solids.velocity[i], d, solids.volume[i], physics_);
     DragInput in;

@@ -36,3 +36,85 @@ TEST(FvmDemSingleParticle, OneWayTerminalVelocityInsideOneCell) {
 
 }  // namespace
 }  // namespace laden
+
+namespace laden {
+namespace {
+
+// Flow through the fixed block on the paper's 7 x 7 x 16 grid.
+TEST(FvmDemPorousBlockFlow, SteadyVelocityMatchesTheForceBalanceWithTheLayerFractions) {
+  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_flow"), {}, output("block_flow"));
+  ASSERT_EQ(s["exit_code"], 0);
+  const auto& r = s["results"];
+  const double u = r["steady_velocity"], measured = r["analytic_velocity_measured"],
+               uniform = r["analytic_velocity_uniform"];
+  std::printf("block flow: steady %.4f m/s, analytic measured-eps %.4f, uniform %.4f (paper FVM 0.953, analytic "
+              "0.856); layer eps:",
+              u, measured, uniform);
+  for (double e : r["layer_fluid_fractions"]) std::printf(" %.4f", e);
+  std::printf("\n");
+  // 2.5%: the staggered grid averages eps and the drag coefficient onto the faces, so at the block's
+  // eps jumps the discrete balance differs from the cell-wise one (measured 1.99% at 16 cells, 0.94% at
+  // 48, DISABLED_BlockFlowGrid); the force balance itself is exact in the model.
+  EXPECT_LT(std::abs(u - measured) / measured, 0.025);
+  EXPECT_LT(r["max_continuity_residual"].get<double>(), 1e-8);
+}
+
+// Settling of the rigid block (7 x 7 x 21 cells), release at 1 s.
+TEST(FvmDemPorousBlockSettling, SettlingVelocityAndPressureDifference) {
+  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"), {}, output("block_settling"));
+  ASSERT_EQ(s["exit_code"], 0);
+  const auto& r = s["results"];
+  const double v = r["settling_velocity"], measured = r["analytic_settling_velocity_measured"];
+  const double dp = r["pressure_difference_mean"], dp_analytic = r["pressure_difference_analytic"];
+  std::printf("block settling: v %.5f m/s, analytic measured-eps %.5f, uniform %.5f; dp %.2f Pa vs %.2f Pa, "
+              "fluctuation %.2e; time to bottom %.3f s; max continuity %.2e\n",
+              v, measured, r["analytic_settling_velocity_uniform"].get<double>(), dp, dp_analytic,
+              r["pressure_difference_fluctuation"].get<double>(), r["time_to_bottom"].get<double>(),
+              r["max_continuity_residual"].get<double>());
+  for (const auto& range : r["layer_fluid_fraction_range"])
+    std::printf("  layer eps %.4f - %.4f\n", range[0].get<double>(), range[1].get<double>());
+  EXPECT_LT(std::abs(v - measured) / measured, 0.03);
+  EXPECT_LT(std::abs(dp - dp_analytic) / dp_analytic, 0.01);
+  EXPECT_LT(r["max_continuity_residual"].get<double>(), 1e-8);
+}
+
+}  // namespace
+}  // namespace laden
+
+namespace laden {
+namespace {
+
+// Not in ctest (run with --gtest_also_run_disabled_tests): the gap between
+// the FVM block flow and its own force balance against the grid along the
+// flow, 16 cells (the paper's, 4 cells across the block) and 48 (one layer
+// of spheres per cell).
+TEST(FvmDemStudy, DISABLED_BlockFlowGrid) {
+  for (const char* cells : {"fvm.cells=[7,7,16]", "fvm.cells=[7,7,48]"}) {
+    const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_flow"), {cells}, output("block_flow_grid"));
+    const auto& r = s["results"];
+    const double u = r["steady_velocity"], m = r["analytic_velocity_measured"];
+    std::printf("%s: steady %.4f, analytic measured %.4f, gap %.2f%%\n", cells, u, m, 100 * (u - m) / m);
+  }
+}
+
+// Not in ctest: the six single-particle runs of the paper (d = 2, 4, 8 mm, one- and two-way).
+TEST(FvmDemStudy, DISABLED_SingleParticleSixRuns) {
+  for (const char* d : {"0.002", "0.004", "0.008"})
+    for (const char* mode : {"one-way", "two-way"}) {
+      const auto s = test::run_fvm_dem_case(test::paper_case("single_particle"),
+                                            {std::string("solids.diameter=") + d, std::string("coupling.mode=") + mode},
+                                            output(std::string("sp_") + d + mode));
+      const auto& r = s["results"];
+      std::printf("d = %s %s: v = %.5f (eps %.4f) analytic %.5f (%.2f%%); in-cell v = %.5f eps %.4f analytic %.5f "
+                  "(%.2f%%); window range %.5f-%.5f\n",
+                  d, mode, r["terminal_velocity"].get<double>(), r["fluid_fraction_at_particle"].get<double>(),
+                  r["analytic_terminal_velocity"].get<double>(), 100 * r["relative_error"].get<double>(),
+                  r["in_cell_terminal_velocity"].get<double>(), r["in_cell_fluid_fraction"].get<double>(),
+                  r["in_cell_analytic_terminal_velocity"].get<double>(),
+                  100 * r["in_cell_relative_error"].get<double>(), r["window_velocity_range"][0].get<double>(),
+                  r["window_velocity_range"][1].get<double>());
+    }
+}
+
+}  // namespace
+}  // namespace laden
