@@ -5,6 +5,9 @@
 # contacts, time step and settling; both time the steps after settling.
 #   bash bench/dem_vs_lammps.sh [BUILD_DIR] [STEPS]
 # Prints particle-steps per second and the ratio laden(2 threads) / LAMMPS(2 ranks).
+# On a shared, loaded machine, spinning waits make both codes collapse at 2
+# threads/ranks; YIELD=1 makes idle threads and ranks yield instead
+# (OMP_WAIT_POLICY=passive for laden, --mca mpi_yield_when_idle 1 for LAMMPS).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -12,23 +15,27 @@ steps=${2:-10000}
 bench="$build/bench/bench_dem_bed"
 [ -x "$bench" ] || { echo "missing $bench (build the bench_dem_bed target)"; exit 1; }
 command -v lmp > /dev/null || { echo "missing lmp: make bench-deps installs Debian's lammps"; exit 1; }
+yield=${YIELD:-0}
+omp_wait=active; mpi_yield=0
+[ "$yield" = 1 ] && { omp_wait=passive; mpi_yield=1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load average $(cut -d' ' -f1-3 /proc/loadavg); waits: OpenMP $omp_wait, MPI yield $mpi_yield"
 
 laden_rate() {  # threads -> particle-steps/s
-  OMP_NUM_THREADS=$1 "$bench" --benchmark_filter="4410/$1/" --benchmark_format=json 2> "$work/laden$1.err" \
+  OMP_WAIT_POLICY=$omp_wait OMP_NUM_THREADS=$1 "$bench" --benchmark_filter="4410/$1/" --benchmark_format=json 2> "$work/laden$1.err" \
     | awk -F': ' '/"particle_steps_per_s"/ {gsub(/,/, "", $2); print $2}'
 }
 
 lammps_rate() {  # ranks -> particle-steps/s
   local ranks=$1 log="$work/lammps$1.log"
-  (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$ranks" lmp -in "$here/lammps/bed.in" \
+  (cd "$work" && mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle "$mpi_yield" -np "$ranks" lmp -in "$here/lammps/bed.in" \
      -var SETTLE 10000 -var STEPS "$steps" -log none > "$log" 2>&1)
   # The second "Loop time" is the timed run on the settled bed.
   awk '/^Loop time/ {n++; if (n == 2) printf "%.6g\n", $12 * $9 / $4}' "$log"
 }
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" > /dev/null
 
 l1=$(laden_rate 1); l2=$(laden_rate 2)
 m1=$(lammps_rate 1); m2=$(lammps_rate 2)
@@ -36,5 +43,6 @@ grep -h "settled" "$work/laden1.err" | head -1
 printf "%-28s %16s\n" "run" "particle-steps/s"
 printf "%-28s %16.4g\n" "laden DEM, 1 thread" "$l1" "laden DEM, 2 threads" "$l2" \
   "LAMMPS GRANULAR, 1 rank" "$m1" "LAMMPS GRANULAR, 2 ranks" "$m2"
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
 awk -v a="$l2" -v b="$m2" -v c="$l1" -v d="$m1" 'BEGIN {
   printf "ratio laden/LAMMPS: %.2f at 2 threads vs 2 ranks (target >= 2), %.2f at 1 vs 1\n", a / b, c / d }'
