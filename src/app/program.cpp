@@ -3,6 +3,7 @@
 #include "case_keys.hpp"
 #include "dem_simulation.hpp"
 #include "domain.hpp"
+#include "fvm_dem_simulation.hpp"
 #include "fvm_simulation.hpp"
 #include "sph_dem_simulation.hpp"
 #include "sph_simulation.hpp"
@@ -28,7 +29,10 @@ run::SimulationRegistry full_registry() {
     return run::case_has_solids(config) ? run::make_sph_dem_simulation(config, domain, out)
                                         : run::make_sph_simulation(config, domain, out);
   });
-  registry.add("fvm", run::make_fvm_simulation);
+  registry.add("fvm", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    return run::case_has_solids(config) ? run::make_fvm_dem_simulation(config, domain, out)
+                                        : run::make_fvm_simulation(config, domain, out);
+  });
   return registry;
 }
 
