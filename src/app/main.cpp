@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check_options.overrides, "override a key: key.path=value (repeatable)");
 
   app::CampaignOptions paper_options;
-  std::string campaign_file = std::string(LADEN_SOURCE_DIR) + "/cases/paper/campaign.toml";
+  std::string campaign_file = std::string(LADEN_SOURCE_DIR) + "/cases/campaigns/paper.toml";
   auto* paper_cmd = cli.add_subcommand("paper", "run every case of the paper and write report/index.html");
   paper_cmd->add_flag("--quick", paper_options.quick, "reduced resolution or duration (minutes, for CI)");
   paper_cmd->add_flag("--force", paper_options.force, "rerun cases even when a matching run exists");
