@@ -59,9 +59,13 @@ TEST(FvmDemPorousBlockFlow, SteadyVelocityMatchesTheForceBalanceWithTheLayerFrac
   EXPECT_LT(r["max_continuity_residual"].get<double>(), 1e-8);
 }
 
-// Settling of the rigid block (7 x 7 x 21 cells), release at 1 s.
+// Settling of the rigid block (7 x 7 x 21 cells), release at 1 s. Reduced for ctest: 1.4 s after release
+// (the window 1.0-1.4 s after release spans about one period of the eps variation, 0.4 s) and a 2 ms
+// coupling step; the full case is DISABLED_BlockSettlingFull. Tolerances as the SPH side's: 3% on the
+// settling velocity; 1% on the pressure difference (the paper: the FVM curve overlaps the analytic line).
 TEST(FvmDemPorousBlockSettling, SettlingVelocityAndPressureDifference) {
-  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"), {}, output("block_settling"));
+  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"),
+                                        {"case.end_time=2.4", "fvm.max_dt=2.0e-3"}, output("block_settling"));
   ASSERT_EQ(s["exit_code"], 0);
   const auto& r = s["results"];
   const double v = r["settling_velocity"], measured = r["analytic_settling_velocity_measured"];
@@ -114,6 +118,22 @@ TEST(FvmDemStudy, DISABLED_SingleParticleSixRuns) {
                   100 * r["in_cell_relative_error"].get<double>(), r["window_velocity_range"][0].get<double>(),
                   r["window_velocity_range"][1].get<double>());
     }
+}
+
+}  // namespace
+}  // namespace laden
+
+namespace laden {
+namespace {
+
+// Not in ctest: the full settling case (4.5 s, 1 ms coupling step).
+TEST(FvmDemStudy, DISABLED_BlockSettlingFull) {
+  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"), {}, output("block_settling_full"));
+  const auto& r = s["results"];
+  std::printf("full settling: v %.5f (analytic measured %.5f, uniform %.5f), dp %.2f vs %.2f, time to bottom %.3f\n",
+              r["settling_velocity"].get<double>(), r["analytic_settling_velocity_measured"].get<double>(),
+              r["analytic_settling_velocity_uniform"].get<double>(), r["pressure_difference_mean"].get<double>(),
+              r["pressure_difference_analytic"].get<double>(), r["time_to_bottom"].get<double>());
 }
 
 }  // namespace
