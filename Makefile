@@ -12,7 +12,7 @@ DEPS = cmake g++ make libtomlplusplus-dev libcli11-dev libfmt-dev libeigen3-dev 
 # Peer programs the benchmarks run side by side.
 BENCH_DEPS = lammps liggghts openfoam openmpi-bin
 
-.PHONY: deps bench-deps build test demo bench clean
+.PHONY: deps bench-deps build test demo paper paper-quick bench clean
 
 deps:
 	@missing=$$(for p in $(DEPS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
@@ -32,12 +32,20 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Tests run two at a time, each with threads of its own: waiting threads
+# sleep instead of spinning, so an oversubscribed core is not wasted.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && OMP_WAIT_POLICY=passive ctest --output-on-failure -j $(JOBS)
 
 demo: build
 	$(LADEN) run cases/demo/settling_bed.toml --out out/demo
 	$(PYTHON) tools/plot_series.py out/demo
+
+paper: build
+	$(LADEN) paper --out report
+
+paper-quick: build
+	$(LADEN) paper --quick --out report-quick
 
 bench: build bench-deps
 	bash bench/run_all.sh $(BUILD)
