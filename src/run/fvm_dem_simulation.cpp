@@ -105,7 +105,8 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
         fluid_.set_momentum_source(source_explicit_, source_implicit_);
       }
       fluid_.advance(dt);
-      max_continuity_ = std::max(max_continuity_, fluid_.continuity_residual());
+      // Relative to the fluxes: meaningful while the solids move (a fluid at rest gives 0 / 0).
+      if (solids_move || !movable_) max_continuity_ = std::max(max_continuity_, fluid_.continuity_residual());
       pressure_iterations_ += fluid_.last_step().pressure.iterations;
       ++fluid_steps_;
     }
