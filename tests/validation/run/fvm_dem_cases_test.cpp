@@ -73,7 +73,7 @@ TEST(FvmDemPorousBlockSettling, SettlingVelocityAndPressureDifference) {
   std::printf("block settling: v %.5f m/s, analytic measured-eps %.5f, uniform %.5f; dp %.2f Pa vs %.2f Pa, "
               "fluctuation %.2e; time to bottom %.3f s; max continuity %.2e\n",
               v, measured, r["analytic_settling_velocity_uniform"].get<double>(), dp, dp_analytic,
-              r["pressure_difference_fluctuation"].get<double>(), r.value("time_to_bottom", NAN),
+              r["pressure_difference_fluctuation"].get<double>(), (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN),
               r["max_continuity_residual"].get<double>());
   for (const auto& range : r["layer_fluid_fraction_range"])
     std::printf("  layer eps %.4f - %.4f\n", range[0].get<double>(), range[1].get<double>());
@@ -133,7 +133,7 @@ TEST(FvmDemStudy, DISABLED_BlockSettlingFull) {
   std::printf("full settling: v %.5f (analytic measured %.5f, uniform %.5f), dp %.2f vs %.2f, time to bottom %.3f\n",
               r["settling_velocity"].get<double>(), r["analytic_settling_velocity_measured"].get<double>(),
               r["analytic_settling_velocity_uniform"].get<double>(), r["pressure_difference_mean"].get<double>(),
-              r["pressure_difference_analytic"].get<double>(), r.value("time_to_bottom", NAN));
+              r["pressure_difference_analytic"].get<double>(), (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN));
 }
 
 }  // namespace
