@@ -3,10 +3,17 @@
 // closed by no-slip ghost walls with an open top, under gravity, from a
 // hydrostatic start. Reports particle-steps per second and the resident
 // memory per particle. Args: particles (about 21,000 or 1,000,000), threads.
+// `--profile-steps=N [--particles=P]` runs N steps after the warm-up without
+// the benchmark harness (for valgrind --tool=callgrind, perf and CPU time).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -103,4 +110,49 @@ BENCHMARK(BM_SphWaterBox)
     ->UseRealTime()
     ->Iterations(10);
 
-BENCHMARK_MAIN();
+namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Fixed number of steps of the 21,000-particle box (or --particles), threads
+// from OMP_NUM_THREADS; prints wall and CPU-time rates.
+int profile(long particles, int steps) {
+  WaterBox box = water_box(particles);
+  const std::size_t n = box.particles.size();
+  WcsphSolver solver(box.parameters, make_kernel("cubic_spline", 1.5 * 0.00533, 3), box.domain,
+                     walls_from_domain(box.domain), std::move(box.particles));
+  solver.initialize();
+  for (int s = 0; s < 5; ++s) solver.advance(solver.stable_time_step());
+  const double cpu0 = cpu_seconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) solver.advance(solver.stable_time_step());
+  const double cpu = cpu_seconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double work = static_cast<double>(n) * steps;
+  std::printf("particles %zu threads %d steps %d pairs/particle %.2f\n", n, omp_get_max_threads(), steps,
+              static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n));
+  std::printf("wall %.3f s: %.3e particle-steps/s; cpu %.3f s: %.3e particle-steps per cpu-s\n", wall, work / wall,
+              cpu, work / cpu);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long particles = 21000;
+  int steps = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--profile-steps=", 16) == 0) steps = std::atoi(argv[i] + 16);
+    if (std::strncmp(argv[i], "--particles=", 12) == 0) particles = std::atol(argv[i] + 12);
+  }
+  if (steps > 0) return profile(particles, steps);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

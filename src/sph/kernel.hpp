@@ -5,10 +5,18 @@
 //   quintic_spline  Morris, Fox & Zhu 1997 (J. Comput. Phys. 136), support 3h
 //   wendland_c2     Wendland 1995, Dehnen & Aly 2012 normalisation, support 2h
 // F(r) = (dW/dr) / r is what the pair terms need: grad_a W_ab = F(r_ab) r_ab.
+// gradient_over_r(r, inverse_r) is the same F without branches or divisions
+// (both pieces computed, one selected; 1/r given by the caller), written once
+// for double and for a DoublePack of pairs (simd_pack.hpp): the fluid pair
+// loop, where a branch per pair mispredicts and the division unit is the
+// bottleneck. inverse_r only matters where a piece divides by q, i.e. r >= h,
+// so a caller may pass any finite value for r near 0.
 #pragma once
 #include <string>
 #include <variant>
 #include <vector>
+
+#include "simd_pack.hpp"
 
 namespace laden::sph {
 
@@ -29,6 +37,16 @@ struct CubicSpline {
     if (q < 1.0) return c * (-3.0 + 2.25 * q);
     if (q < 2.0) { const double s = 2.0 - q; return -c * 0.75 * s * s / q; }
     return 0.0;
+  }
+  template <class T>
+  T gradient_over_r(T r, T inverse_r) const {
+    const double inverse_h = 1.0 / h;
+    const double c = alpha * inverse_h * inverse_h;
+    const T q = r * inverse_h;
+    const T s = pack_max(2.0 - q, 0.0);                   // 0 beyond the support
+    const T outer = (-0.75 * c * h) * s * s * inverse_r;  // s^2 / q = h s^2 / r
+    const T inner = c * (2.25 * q - 3.0);
+    return pack_select(q < 1.0, inner, outer);
   }
 };
 
@@ -56,6 +74,17 @@ struct QuinticSpline {
     if (q < 2.0) g -= 6.0 * b * b * b * b;
     return k * g / q;
   }
+  template <class T>
+  T gradient_over_r(T r, T inverse_r) const {
+    const double inverse_h = 1.0 / h;
+    const double k = -5.0 * alpha * inverse_h * inverse_h;
+    const T q = r * inverse_h;
+    const T a = pack_max(3.0 - q, 0.0), b = pack_max(2.0 - q, 0.0);  // 0 beyond their reach
+    const T a2 = a * a, b2 = b * b;
+    const T outer = (a2 * a2 - 6.0 * (b2 * b2)) * h * inverse_r;
+    const T inner = 24.0 - 24.0 * q * q + 10.0 * q * q * q;
+    return k * pack_select(q < 1.0, inner, outer);
+  }
 };
 
 struct WendlandC2 {
@@ -74,6 +103,13 @@ struct WendlandC2 {
     if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
     return -5.0 * alpha / (h * h) * s * s * s;
+  }
+  template <class T>
+  T gradient_over_r(T r, T /*inverse_r*/) const {
+    const double inverse_h = 1.0 / h;
+    const T q = r * inverse_h;
+    const T s = pack_max(1.0 - 0.5 * q, 0.0);  // 0 beyond the support
+    return (-5.0 * alpha * inverse_h * inverse_h) * s * s * s;
   }
 };
 

@@ -37,11 +37,13 @@ struct PairRate {
   double density_rate = 0.0;
 };
 
-// One pair: d = r_a - r_b (minimum image), r2 = |d|^2 inside the support.
-// Adds to a and b. F = W'(r)/r; nu the kinematic viscosity; delta2 = (0.1 h)^2.
+// One pair: d = r_a - r_b (minimum image) inside the support. Adds to a and b.
+// F = W'(r)/r; viscous_F = F r^2 / (r^2 + delta^2) with delta = 0.1 h; nu the
+// kinematic viscosity. The pair loop computes F and viscous_F for a batch of
+// pairs first (one square root and one division per pair), then calls this.
 template <bool with_diffusion>
-inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, double r2, double F, double nu,
-                     double delta2, const DensityDiffusion& diffusion, PairRate& rate_a, PairRate& rate_b) {
+inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, double F, double viscous_F, double nu,
+                     const DensityDiffusion& diffusion, PairRate& rate_a, PairRate& rate_b) {
   const Vec3 u = a.velocity - b.velocity;
   const double u_dot_grad = F * dot(u, d);
   rate_a.density_rate += b.mass * u_dot_grad;
@@ -52,7 +54,7 @@ inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, doub
     rate_b.density_rate -= a.mass * a.inverse_density * psi;
   }
   const double pressure = -(a.pressure_over_density2 + b.pressure_over_density2) * F;
-  const double viscous = nu * (a.inverse_density + b.inverse_density) * F * r2 / (r2 + delta2);
+  const double viscous = nu * (a.inverse_density + b.inverse_density) * viscous_F;
   const Vec3 s = pressure * d + viscous * u;
   rate_a.acceleration += b.mass * s;
   rate_b.acceleration -= a.mass * s;

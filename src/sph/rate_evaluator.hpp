@@ -1,6 +1,10 @@
 // Evaluates the rates of every fluid particle: pressure from eq:state, then
 // D rho/Dt and D u/Dt from the fluid pairs (pair_terms.hpp), the wall ghosts
 // (ghost_lattice.hpp), the body force and the external force per particle.
+// For each particle the loop gathers the partners inside the support into a
+// batch (no branch per pair), computes the kernel factors of the batch (one
+// square root and one division per pair, no aliasing with the rate buffers),
+// then adds the pair terms to both particles.
 // Threads split the half pair list into blocks of equal pair count; each
 // thread accumulates into its own buffer and the buffers are added in thread
 // order, so results are deterministic for a given thread count.
@@ -43,6 +47,13 @@ class RateEvaluator {
     double M[6];
   };
 
+  // One thread's partners of the current particle that lie inside the support.
+  struct PairBatch {
+    std::vector<std::uint32_t> partner;
+    std::vector<double> dx, dy, dz, r2, F, viscous_F;
+    void resize(std::size_t size);
+  };
+
   template <bool with_diffusion, bool with_gradient, class K>
   void pair_loop(const K& kernel, const NeighbourList& list, std::size_t n);
   void wall_loop(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
@@ -56,6 +67,7 @@ class RateEvaluator {
   std::vector<std::size_t> thread_start_;
   std::vector<std::int32_t> wall_index_;  // index among the wall particles, or -1
   std::vector<std::vector<GradientSums>> thread_gradients_;  // [0] is the result
+  std::vector<PairBatch> thread_batches_;
 };
 
 }  // namespace laden::sph
