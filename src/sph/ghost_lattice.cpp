@@ -54,6 +54,7 @@ void sum_ghosts(const K& kernel, const GhostLattice& lattice, double d_a, const 
     const double normal = d_a + d_k;  // n . (r_a - r_k)
     const double normal2 = normal * normal;
     if (normal2 >= R2) break;
+    const double factor = 1.0 + d_k / d_floor;
     for (const auto& offset_on_wall : offsets) {
       TangentialOffset o = offset_on_wall;
       if (shifted) {
@@ -73,8 +74,11 @@ void sum_ghosts(const K& kernel, const GhostLattice& lattice, double d_a, const 
           if (earlier[e].distance + dot(earlier[e].normal, offset) < 0.0) owned_elsewhere = true;
         if (owned_elsewhere) continue;
       }
-      const double F = kernel.gradient_over_r(std::sqrt(r2));
-      const double factor = 1.0 + d_k / d_floor;
+      // One division for 1/r and r^2/(r^2 + delta^2); r >= dx/2 > 0.
+      const double r = std::sqrt(r2);
+      const double denominator = r2 + delta2;
+      const double inverse = 1.0 / (r * denominator);
+      const double F = kernel.gradient_over_r(r, denominator * inverse);
       // grad_a W_ak = F (r_a - r_k) = F (-i t1 + normal n - k t2)
       // p_a + p_k with p_k of the header
       const double p_sum = p2 - rho_g_n * normal + grad_t1 * o.i + grad_t2 * o.k;
@@ -82,7 +86,7 @@ void sum_ghosts(const K& kernel, const GhostLattice& lattice, double d_a, const 
       sums[1] -= p_sum * F * o.i;                  // pressure, t1
       sums[2] += p_sum * F * normal;               // pressure, n
       sums[3] -= p_sum * F * o.k;                  // pressure, t2
-      const double viscous = F * r2 / (r2 + delta2);
+      const double viscous = F * (r2 * r * inverse);
       sums[4] += viscous * factor;
       sums[5] += viscous;
     }
