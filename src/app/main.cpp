@@ -28,10 +28,10 @@ std::string case_name(const Config& config, const std::string& file) {
 }
 
 int check_case(const CaseOptions& options) {
-  const Schema schema = app::full_schema();
+  const Schema schema = run::full_schema();
   const Config config = Config::load(options.file, options.overrides, schema);
   const Domain domain = domain_from_config(config);
-  const auto registry = app::full_registry();
+  const auto registry = run::full_registry();
   io::OutputDir nowhere(fs::temp_directory_path() / "laden-check-unused");  // never written
   auto simulation = registry.make(config.string("fluid.method"), config, domain, nowhere);
   std::cout << fmt::format("{}: valid ({} method, end time {} s)\n", options.file, config.string("fluid.method"),
@@ -41,7 +41,7 @@ int check_case(const CaseOptions& options) {
 
 int run_case(const CaseOptions& options, const std::string& out_option, int threads,
              const std::string& restart) {
-  const Schema schema = app::full_schema();
+  const Schema schema = run::full_schema();
   const Config config = Config::load(options.file, options.overrides, schema);
   const Domain domain = domain_from_config(config);
   const std::string name = case_name(config, options.file);
@@ -54,7 +54,7 @@ int run_case(const CaseOptions& options, const std::string& out_option, int thre
                                  restart, out_path.string()));
   if (threads > 0) omp_set_num_threads(threads);
 
-  const auto registry = app::full_registry();
+  const auto registry = run::full_registry();
   io::OutputDir out(out_path);  // created on first write, after validation
   auto simulation = registry.make(config.string("fluid.method"), config, domain, out);
 
@@ -70,7 +70,7 @@ int run_case(const CaseOptions& options, const std::string& out_option, int thre
 }
 
 void print_keys() {
-  const Schema schema = app::full_schema();
+  const Schema schema = run::full_schema();
   for (const auto& key : schema.keys()) {
     std::string def = std::holds_alternative<std::monostate>(key.default_value)
                           ? (key.required ? "required" : "optional")
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_case(check_options);
     if (*paper_cmd) {
       paper_options.laden_binary = fs::canonical("/proc/self/exe");
-      return app::run_campaign(app::load_campaign(campaign_file), paper_options, app::full_schema());
+      return app::run_campaign(app::load_campaign(campaign_file), paper_options, run::full_schema());
     }
     if (*help_cmd && topic == "keys") {
       print_keys();

@@ -1,3 +1,4 @@
+#include "stop_times.hpp"
 #include "dem_simulation.hpp"
 
 #include <algorithm>
@@ -128,20 +129,14 @@ class DemSimulation final : public Simulation {
   std::uint64_t step_count() const override { return solver_->step_count(); }
 
   void schedule_stop(double t) override {
-    if (t > solver_->time()) stops_.push_back(t);
-    std::sort(stops_.begin(), stops_.end());
+    stops_.add(t);
   }
 
   void advance() override {
     const double t = solver_->time();
     const double dt = solver_->time_step();
-    // Land exactly on scheduled stops and on the end time; a step that would
-    // stop just short of one is stretched onto it.
-    double target = t + dt;
-    while (!stops_.empty() && stops_.front() <= t) stops_.erase(stops_.begin());
-    if (!stops_.empty() && target >= stops_.front() - 1e-3 * dt) target = stops_.front();
-    if (target >= end_time_ - 1e-3 * dt) target = end_time_;
-    solver_->step_to(target);
+    // Land exactly on scheduled stops and on the end time.
+    solver_->step_to(stops_.step_end(t, dt, end_time_));
   }
 
   std::vector<std::string> series_columns() const override {
@@ -189,7 +184,7 @@ class DemSimulation final : public Simulation {
  private:
   std::unique_ptr<dem::DemSolver> solver_;
   double end_time_;
-  std::vector<double> stops_;
+  StopTimes stops_;
 };
 
 }  // namespace

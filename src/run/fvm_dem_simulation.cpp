@@ -1,3 +1,4 @@
+#include "stop_times.hpp"
 #include "fvm_dem_simulation.hpp"
 
 #include <algorithm>
@@ -62,23 +63,20 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     axis_ = gravity_axis(fluid_gravity_);
     down_ = fluid_gravity_[axis_] < 0 ? -1.0 : 1.0;
     for (double t : {settings_.release_time, settings_.fluid_gravity_time})
-      if (t > 0.0) stops_.insert(t);
+      if (t > 0.0) stops_.add(t);
   }
 
   double time() const override { return time_; }
   double end_time() const override { return end_time_; }
   std::uint64_t step_count() const override { return steps_; }
-  void schedule_stop(double t) override { stops_.insert(t); }
+  void schedule_stop(double t) override { stops_.add(t); }
 
   void advance() override {
     const bool fluid_active = time_ >= settings_.fluid_gravity_time;
     // A fluid at rest without body force, around held solids, stays at rest: only the clock moves.
     double stable = fixed_dt_ > 0.0 ? fixed_dt_ : fluid_.stable_time_step();
     if (!fluid_active) stable = std::max(stable, 1e-3);
-    double target = time_ + stable;
-    if (const auto next = stops_.upper_bound(time_); next != stops_.end() && target >= *next - 1e-3 * stable)
-      target = *next;
-    if (target >= end_time_ - 1e-3 * stable) target = end_time_;
+    const double target = stops_.step_end(time_, stable, end_time_);
     const double dt = target - time_;
     const bool released = time_ >= settings_.release_time;
     const Vec3 g_now = fluid_active ? fluid_gravity_ : Vec3{};
@@ -288,7 +286,7 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
   std::unique_ptr<CoupledAnalysis> analysis_;
   SphereInOneCellRecord in_cell_;
   LayerFractionRecord layers_;
-  std::set<double> stops_;
+  StopTimes stops_;
   std::vector<double> by_id_eps_;
   std::vector<Vec3> by_id_drag_;
   std::vector<Vec3> source_explicit_;

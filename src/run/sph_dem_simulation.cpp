@@ -1,3 +1,4 @@
+#include "stop_times.hpp"
 #include "sph_dem_simulation.hpp"
 
 #include <algorithm>
@@ -98,22 +99,18 @@ class SphDemSimulation final : public Simulation, private CoupledProbe {
       reference_->initialize();
     }
     for (double t : {settings_.release_time, settings_.fluid_gravity_time, settling_duration_})
-      if (t > 0.0) stops_.insert(t);
+      if (t > 0.0) stops_.add(t);
   }
 
   double time() const override { return time_; }
   double end_time() const override { return end_time_; }
   std::uint64_t step_count() const override { return steps_; }
-  void schedule_stop(double t) override { stops_.insert(t); }
+  void schedule_stop(double t) override { stops_.add(t); }
 
   void advance() override {
     const double stable = solver_->stable_time_step();
-    double target = time_ + stable;
-    // Land exactly on the next stop (release, gravity start, end of settling,
-    // checkpoints); a step that would stop just short of it is stretched onto it.
-    if (const auto next = stops_.upper_bound(time_); next != stops_.end() && target >= *next - 1e-3 * stable)
-      target = *next;
-    if (target >= end_time_ - 1e-3 * stable) target = end_time_;
+    // Land exactly on release, gravity start, end of settling and checkpoints.
+    const double target = stops_.step_end(time_, stable, end_time_);
     const double dt = target - time_;
     const bool settling = time_ < settling_duration_;
     const bool released = time_ >= settings_.release_time;
@@ -315,7 +312,7 @@ class SphDemSimulation final : public Simulation, private CoupledProbe {
   std::unique_ptr<CoupledAnalysis> analysis_;
   std::unique_ptr<sph::WcsphSolver> reference_;
   double reference_time_ = 0.0;
-  std::set<double> stops_;
+  StopTimes stops_;
   std::vector<double> by_id_eps_;
   std::vector<Vec3> by_id_drag_;
   double time_ = 0.0, last_dt_ = 0.0;

@@ -1,3 +1,4 @@
+#include "stop_times.hpp"
 #include "sph_simulation.hpp"
 
 #include <algorithm>
@@ -26,9 +27,9 @@ class SphSimulation final : public Simulation {
         damping_rate_(config.real("sph.settling.damping_rate")) {
     case_.particles = sph::FluidParticles{};  // the solver owns them now
     analysis_ = make_sph_analysis(config, SphAnalysisContext{domain_, case_, end_time_});
-    if (analysis_) stops_ = analysis_->stop_times();
-    if (settling_duration_ > 0.0) stops_.push_back(settling_duration_);
-    std::sort(stops_.begin(), stops_.end());
+    if (analysis_)
+      for (double t : analysis_->stop_times()) stops_.add(t);
+    if (settling_duration_ > 0.0) stops_.add(settling_duration_);
     solver_.initialize();
     solver_.check(0.0);
     volume_ = 1.0;
@@ -39,20 +40,13 @@ class SphSimulation final : public Simulation {
   double end_time() const override { return end_time_; }
   std::uint64_t step_count() const override { return steps_; }
   void schedule_stop(double t) override {
-    stops_.insert(std::upper_bound(stops_.begin(), stops_.end(), t), t);
+    stops_.add(t);
   }
 
   void advance() override {
     const double stable = solver_.stable_time_step();
-    // Land exactly on analysis times, the end of settling and the end time;
-    // a step that would stop just short of one is stretched onto it.
-    double target = time_ + stable;
-    for (double stop : stops_)
-      if (stop > time_ && target >= stop - 1e-3 * stable) {
-        target = stop;
-        break;
-      }
-    if (target >= end_time_ - 1e-3 * stable) target = end_time_;
+    // Land exactly on analysis times, the end of settling, checkpoints and the end time.
+    const double target = stops_.step_end(time_, stable, end_time_);
     const double dt = target - time_;
     const bool settling = time_ < settling_duration_;
     solver_.advance(dt);
@@ -142,7 +136,7 @@ class SphSimulation final : public Simulation {
   double settling_duration_;
   double damping_rate_;
   std::unique_ptr<SphAnalysis> analysis_;
-  std::vector<double> stops_;
+  StopTimes stops_;
   double time_ = 0.0;
   double last_dt_ = 0.0;
   std::uint64_t steps_ = 0;

@@ -13,18 +13,14 @@
 #include "dem_setup.hpp"
 #include "dem_simulation.hpp"
 #include "errors.hpp"
+#include "program.hpp"
 #include "runner.hpp"
 
 namespace laden::run {
 namespace {
 
-Schema dem_schema() {
-  Schema schema;
-  declare_case_keys(schema);
-  declare_domain_keys(schema);
-  declare_dem_keys(schema);
-  return schema;
-}
+// The program's own schema, as `laden run` validates cases.
+Schema dem_schema() { return full_schema(); }
 
 const char* bed_case = R"(
 [case]

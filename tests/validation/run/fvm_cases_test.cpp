@@ -8,18 +8,14 @@
 #include "case_keys.hpp"
 #include "domain.hpp"
 #include "errors.hpp"
+#include "program.hpp"
 #include "fvm_simulation.hpp"
 
 namespace laden::run {
 namespace {
 
-Schema fvm_schema() {
-  Schema schema;
-  declare_case_keys(schema);
-  declare_domain_keys(schema);
-  declare_fvm_keys(schema);  // with coupling.drag
-  return schema;
-}
+// The program's own schema, as `laden run` validates cases.
+Schema fvm_schema() { return full_schema(); }
 
 std::string case_path(const std::string& name) { return std::string(LADEN_SOURCE_DIR) + "/cases/fvm/" + name; }
 

@@ -11,18 +11,14 @@
 #include "case_keys.hpp"
 #include "checkpoint.hpp"
 #include "domain.hpp"
+#include "program.hpp"
 #include "fvm_simulation.hpp"
 
 namespace laden::run {
 namespace {
 
-Schema fvm_schema() {
-  Schema schema;
-  declare_case_keys(schema);
-  declare_domain_keys(schema);
-  declare_fvm_keys(schema);  // with coupling.drag
-  return schema;
-}
+// The program's own schema, as `laden run` validates cases.
+Schema fvm_schema() { return full_schema(); }
 
 // Written out from eq:DiFelice, eq:DiFelice_DragCoef, eq:DeFelice_ksi.
 double di_felice_force(double u, double d, double eps, double rho, double mu) {

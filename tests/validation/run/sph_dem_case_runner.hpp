@@ -9,28 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "case_keys.hpp"
-#include "dem_simulation.hpp"
 #include "domain.hpp"
-#include "drag_law.hpp"
-#include "fvm_simulation.hpp"
+#include "program.hpp"
 #include "runner.hpp"
 #include "sph_dem_simulation.hpp"
-#include "sph_simulation.hpp"
 
 namespace laden::test {
 
-inline Schema coupled_schema() {
-  Schema schema;
-  run::declare_case_keys(schema);
-  declare_domain_keys(schema);
-  run::declare_dem_keys(schema);
-  run::declare_sph_keys(schema);
-  run::declare_fvm_keys(schema);
-  run::declare_sph_dem_keys(schema);
-  coupling::declare_drag_keys(schema);
-  return schema;
-}
+// The program's own schema: every module's keys, as `laden run` validates them.
+inline Schema coupled_schema() { return run::full_schema(); }
 
 inline nlohmann::json run_coupled_case(const std::string& case_file, const std::vector<std::string>& overrides,
                                        const std::filesystem::path& out_path, int threads = 0) {

@@ -3,9 +3,9 @@
 #include "schema.hpp"
 #include "simulation.hpp"
 
-namespace laden::app {
+namespace laden::run {
 
 Schema full_schema();
-run::SimulationRegistry full_registry();
+SimulationRegistry full_registry();
 
-}  // namespace laden::app
+}  // namespace laden::run
