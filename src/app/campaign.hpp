@@ -16,6 +16,7 @@ struct CampaignRun {
   std::filesystem::path case_file;     // relative to the campaign file
   std::vector<std::string> overrides;  // always applied
   std::vector<std::string> quick;      // applied after overrides in --quick mode
+  std::vector<std::string> requires_keys;  // case keys the run needs; skipped ("not run") while one is undeclared
 };
 
 struct Campaign {
@@ -37,7 +38,9 @@ void declare_campaign_keys(Schema& schema);
 Campaign load_campaign(const std::filesystem::path& file);
 
 // Runs the campaign and then the report script. Returns an exit code: ok when
-// every run completed and the report was written.
+// every run that could run completed and the report was written. Each run's
+// CPU and wall seconds go to <report>/runs/<name>.timing.json (kept when the
+// run is reused) and all of them to <report>/runs/timings.csv.
 int run_campaign(const Campaign& campaign, const CampaignOptions& options, const Schema& case_schema);
 
 }  // namespace laden::app

@@ -1,0 +1,108 @@
+"""Read access to the runs `laden paper` made in REPORT/runs/<name>/: summary
+results, CSV tables and the fluid VTK frames. A missing run or key comes back
+as a `Missing` (false, printed as "not run" or "n/a"), never as a number."""
+import csv
+import json
+import math
+import pathlib
+import re
+
+
+class Missing:
+    """A value the runs do not provide, with the reason shown in the report."""
+
+    def __init__(self, why):
+        self.why = why
+
+    def __bool__(self):
+        return False
+
+    def __str__(self):
+        return self.why
+
+
+NOT_RUN = Missing("not run")
+NOT_APPLICABLE = Missing("n/a")
+
+
+def is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+class Runs:
+    def __init__(self, root: pathlib.Path):
+        self.root = pathlib.Path(root)
+        self._summaries = {}
+
+    def summary(self, name):
+        if name not in self._summaries:
+            path = self.root / name / "summary.json"
+            data = None
+            if path.exists():
+                data = json.loads(path.read_text())
+                if data.get("status") != "completed":
+                    data = None
+            self._summaries[name] = data
+        return self._summaries[name]
+
+    def has(self, name):
+        return self.summary(name) is not None
+
+    def result(self, name, key):
+        s = self.summary(name)
+        if s is None:
+            return NOT_RUN
+        value = s.get("results", {}).get(key)
+        if value is None:
+            return Missing("n/a (no key)")
+        return value
+
+    def parameter(self, name, key):
+        s = self.summary(name)
+        if s is None:
+            return NOT_RUN
+        value = s.get("parameters", {}).get(key)
+        return Missing("n/a (no key)") if value is None else value
+
+    def table(self, name, relative):
+        path = self.root / name / relative
+        if not path.exists():
+            return None
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            return None
+        out = {}
+        for k in rows[0]:
+            out[k] = [float(r[k]) if r[k] not in ("", "nan", "NaN") else math.nan for r in rows]
+        return out
+
+    def fluid_frame(self, name, time):
+        """Points and scalar fields of the fluid VTK frame nearest to `time`, or None."""
+        pvd = self.root / name / "fluid.pvd"
+        if not pvd.exists():
+            return None
+        frames = re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd.read_text())
+        if not frames:
+            return None
+        t, file = min(frames, key=lambda f: abs(float(f[0]) - time))
+        text = (self.root / name / file).read_text()
+        fields = {}
+        for header, body in re.findall(r"<DataArray([^>]*)>(.*?)</DataArray>", text, re.S):
+            values = [float(v) for v in body.split()]
+            named = re.search(r'Name="([^"]+)"', header)
+            if named:
+                fields[named.group(1)] = values
+            elif "points" not in fields:
+                fields["points"] = values
+        fields["time"] = float(t)
+        return fields
+
+
+def timings(root: pathlib.Path):
+    """Rows of runs/timings.csv (name, status, cpu_seconds, wall_seconds, threads)."""
+    path = pathlib.Path(root) / "timings.csv"
+    if not path.exists():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))

@@ -1,0 +1,189 @@
+"""The comparison table: one row for each number the paper states (and the
+validation numbers it shows as figures), with the columns paper, laden SPH,
+laden FVM, analytic, difference. The paper's numbers appear only in the
+"paper" column; every other number comes from the runs."""
+import math
+
+from paper_runs import NOT_APPLICABLE as NA
+from paper_runs import Missing, is_number
+
+DIAMETERS_MM = (2, 4, 8)
+PAPER_EPS = {2: 0.999, 4: 0.992, 8: 0.935}  # the paper, section "Solid particle sedimentation test"
+
+
+def row(id, quantity, paper, sph, fvm, analytic, ref_sph=None, ref_fvm=None, unit="", note=None):
+    """ref_sph / ref_fvm: what the difference column compares each method with
+    (default: the analytic value, else the paper's number); note: a difference
+    text of its own instead."""
+    return dict(id=id, quantity=quantity + (f" [{unit}]" if unit else ""), paper=paper, sph=sph, fvm=fvm,
+                analytic=analytic, ref_sph=ref_sph, ref_fvm=ref_fvm, note=note)
+
+
+def layer_range(runs, name, layers):
+    """(min, max) of the layer fluid fraction over the given layers (1-based), or Missing."""
+    ranges = runs.result(name, "layer_fluid_fraction_range")
+    if not isinstance(ranges, list):
+        return ranges
+    picked = [ranges[l - 1] for l in layers if l - 1 < len(ranges)]
+    if not picked:
+        return NA
+    return (min(r[0] for r in picked), max(r[1] for r in picked))
+
+
+def cell_fraction(runs, name, d):
+    """1 - V_sphere / V_cell: the FVM fraction of a sphere wholly inside one cell."""
+    size = runs.result(name, "cell_size")
+    if not isinstance(size, list):
+        return size
+    return 1.0 - math.pi * d ** 3 / 6.0 / (size[0] * size[1] * size[2])
+
+
+def block_superficial_density(runs, name="block_settling_sph"):
+    """Mean superficial density of the fluid in the middle two sphere layers of the block at release."""
+    release = runs.parameter(name, "coupling.release_time")
+    series = runs.table(name, "series.csv")
+    if not is_number(release) or series is None:
+        return Missing("not run")
+    frame = runs.fluid_frame(name, release)
+    if not frame or "density" not in frame:
+        return Missing("n/a (no fluid frame)")
+    bottom = series["z_block"][0]
+    lo, hi = bottom + 4 * 0.00533, bottom + 6 * 0.00533  # layers 5-6 of the paper's 10
+    values = [rho for z, rho in zip(frame["points"][2::3], frame["density"]) if lo <= z <= hi]
+    return sum(values) / len(values) if values else NA
+
+
+def rows(runs):
+    out = []
+    out.append(row("poiseuille_l2", "Poiseuille: largest relative L2 error of the three profiles",
+                   "good agreement, SPH slightly faster", runs.result("poiseuille", "max_rel_l2_error"), NA, 0.0))
+    for kernel in ("cubic", "quintic"):
+        name = f"cylinder_{kernel}"
+        out.append(row(f"cylinder_{kernel}_mean_velocity", f"cylinder lattice, {kernel} spline: mean velocity",
+                       "close to FEM (quintic closer)", runs.result(name, "mean_velocity"), NA,
+                       runs.result(name, "reference_mean_velocity"), unit="m/s"))
+    out.append(row("hydrostatic_pressure_error", "hydrostatic column: largest relative layer pressure error",
+                   "(test of the boundary model)", runs.result("hydrostatic", "max_relative_pressure_error"), NA, 0.0))
+    for d in DIAMETERS_MM:
+        out.append(row(f"eps_d{d}", f"fluid fraction at a d = {d} mm sphere (one-way)", PAPER_EPS[d],
+                       runs.result(f"single_d{d}_oneway_sph", "fluid_fraction_at_particle"),
+                       runs.result(f"single_d{d}_oneway_fvm", "fluid_fraction_at_particle"),
+                       cell_fraction(runs, f"single_d{d}_oneway_fvm", d * 1e-3), ref_sph=PAPER_EPS[d]))
+        out.append(row(f"eps_in_cell_d{d}", f"FVM fluid fraction while the d = {d} mm sphere is inside one cell",
+                       PAPER_EPS[d], NA, runs.result(f"single_d{d}_oneway_fvm", "in_cell_fluid_fraction"),
+                       cell_fraction(runs, f"single_d{d}_oneway_fvm", d * 1e-3)))
+        analytic = runs.result(f"single_d{d}_oneway_sph", "analytic_terminal_velocity")
+        for mode, paper in (("oneway", "SPH overlaps analytic; FVM a bit faster" if d == 8 else "all five curves agree"),
+                            ("twoway", "SPH slower, FVM faster than one-way" if d == 8 else "all five curves agree")):
+            out.append(row(f"terminal_velocity_d{d}_{mode}", f"terminal velocity, d = {d} mm, {mode.replace('way', '-way')}",
+                           paper, runs.result(f"single_d{d}_{mode}_sph", "terminal_velocity"),
+                           runs.result(f"single_d{d}_{mode}_fvm", "terminal_velocity"), analytic,
+                           ref_fvm=runs.result(f"single_d{d}_oneway_fvm", "analytic_terminal_velocity")
+                           if mode == "oneway" else None, unit="m/s"))
+    out.append(row("block_flow_velocity", "porous block flow: steady velocity", "0.896 (SPH), 0.953 (FVM)",
+                   runs.result("block_flow_sph", "steady_velocity"), runs.result("block_flow_fvm", "steady_velocity"),
+                   runs.result("block_flow_sph", "analytic_velocity_uniform"), ref_sph=0.896, ref_fvm=0.953, unit="m/s"))
+    out.append(row("block_flow_analytic_uniform", "porous block flow: analytic velocity at eps = 0.779", 0.856, NA, NA,
+                   runs.result("block_flow_sph", "analytic_velocity_uniform"), unit="m/s"))
+    out.append(row("block_flow_vs_own_eps", "porous block flow: steady velocity against the analytic one at the "
+                   "method's own layer eps", "FVM overlaps; SPH within 1%",
+                   runs.result("block_flow_sph", "steady_velocity"), runs.result("block_flow_fvm", "steady_velocity"), NA,
+                   ref_sph=runs.result("block_flow_sph", "analytic_velocity_measured"),
+                   ref_fvm=runs.result("block_flow_fvm", "analytic_velocity_measured"), unit="m/s"))
+    out.append(row("block_superficial_density", "superficial density in the middle of the block after initialisation",
+                   779, block_superficial_density(runs), NA,
+                   _times(1000.0, runs.result("block_settling_sph", "lattice_fluid_fraction")), unit="kg/m^3"))
+    out.append(row("bottom_pressure_init", "bottom pressure after initialisation", 2780,
+                   runs.result("block_settling_sph", "bottom_pressure_init"),
+                   runs.result("block_settling_fvm", "bottom_pressure_init"), NA, ref_sph=2780, unit="Pa"))
+    out.append(row("bottom_pressure_increase", "bottom pressure increase from the block", "82 (expected 115)",
+                   runs.result("block_settling_sph", "bottom_pressure_increase_init"),
+                   runs.result("block_settling_fvm", "bottom_pressure_increase_init"),
+                   runs.result("block_settling_sph", "bottom_pressure_increase_expected"), unit="Pa"))
+    out.append(row("time_to_bottom", "block settling: time from release to the bottom wall", 3.14,
+                   runs.result("block_settling_sph", "time_to_bottom"), runs.result("block_settling_fvm", "time_to_bottom"),
+                   runs.result("block_settling_sph", "analytic_time_to_bottom_measured"), unit="s"))
+    out.append(row("settling_velocity", "block settling velocity (steady part)", "about 2% off analytic (SPH eps)",
+                   runs.result("block_settling_sph", "settling_velocity"),
+                   runs.result("block_settling_fvm", "settling_velocity"),
+                   runs.result("block_settling_sph", "analytic_settling_velocity_measured"),
+                   ref_fvm=runs.result("block_settling_fvm", "analytic_settling_velocity_measured"), unit="m/s"))
+    out.append(row("settling_velocity_uniform", "analytic block settling velocity at eps = 0.779", NA, NA, NA,
+                   runs.result("block_settling_sph", "analytic_settling_velocity_uniform"), unit="m/s"))
+    for label, layers, paper in (("outer", (1, 10), "0.778-0.929"), ("middle", range(3, 9), "0.776-0.788")):
+        rng = layer_range(runs, "block_settling_fvm", layers)
+        out.append(row(f"fvm_layer_eps_{label}", f"FVM layer fluid fraction during settling, {label} layers "
+                       f"({', '.join(str(l) for l in layers) if label == 'outer' else '3-8'}), min-max", paper, NA,
+                       rng, NA))
+    out.append(row("pressure_difference", "pressure difference, levels 1-2 (mean while settling)",
+                   "SPH about 5% off analytic; FVM overlaps",
+                   runs.result("block_settling_sph", "pressure_difference_mean"),
+                   runs.result("block_settling_fvm", "pressure_difference_mean"),
+                   runs.result("block_settling_sph", "pressure_difference_analytic"), unit="Pa"))
+    out.append(row("pressure_difference_fluctuation", "pressure difference: relative standard deviation",
+                   "quite big (SPH); none (FVM)",
+                   runs.result("block_settling_sph", "pressure_difference_fluctuation"),
+                   runs.result("block_settling_fvm", "pressure_difference_fluctuation"), NA))
+    # Beyond the paper: the two fixes (issue "fix the two weaknesses").
+    out.append(row("velocity_oscillation", "FVM block velocity peak-to-peak / mean, transfer-grid porosity",
+                   "unsmooth (FVM)", NA,
+                   runs.result("block_settling_fvm", "velocity_oscillation"), NA))
+    out.append(row("velocity_oscillation_smoothed", "FVM block velocity peak-to-peak / mean, smoothed porosity",
+                   "target below 0.5%", NA, runs.result("block_settling_fvm_smoothed", "velocity_oscillation"), NA))
+    out.append(row("settling_velocity_smoothed", "FVM block settling velocity, smoothed porosity",
+                   "target within 2% of analytic", NA, runs.result("block_settling_fvm_smoothed", "settling_velocity"),
+                   runs.result("block_settling_fvm_smoothed", "analytic_settling_velocity_measured"), unit="m/s"))
+    with_delta = runs.result("block_settling_sph_delta", "pressure_difference_fluctuation")
+    without = runs.result("block_settling_sph", "pressure_difference_fluctuation")
+    ratio = without / with_delta if is_number(with_delta) and is_number(without) and with_delta > 0 else None
+    out.append(row("pressure_difference_fluctuation_delta", "SPH pressure difference: relative standard deviation "
+                   "with delta-SPH", "target 5x smaller than without", with_delta, NA, NA,
+                   note=f"SPH {ratio:.2g}x smaller than without" if ratio else ""))
+    out.append(row("pressure_difference_delta", "SPH pressure difference mean with delta-SPH",
+                   "target within 2% of analytic",
+                   runs.result("block_settling_sph_delta", "pressure_difference_mean"), NA,
+                   runs.result("block_settling_sph_delta", "pressure_difference_analytic"), unit="Pa"))
+    return out
+
+
+def _times(factor, value):
+    return factor * value if is_number(value) else value
+
+
+def fmt(v, digits=4):
+    if isinstance(v, Missing):
+        return str(v)
+    if v is None:
+        return ""
+    if isinstance(v, tuple):
+        return "-".join(fmt(x, digits) for x in v)
+    if isinstance(v, float):
+        return f"{v:.{digits}g}" if math.isfinite(v) else "n/a (nan)"
+    return str(v)
+
+
+def reference(r, method):
+    ref = r["ref_" + method]
+    if ref is None:
+        ref = r["analytic"] if is_number(r["analytic"]) else r["paper"]
+    return ref
+
+
+def relative_difference(r, method):
+    v, ref = r[method], reference(r, method)
+    if is_number(v) and is_number(ref) and ref != 0:
+        return (v - ref) / ref
+    if is_number(v) and is_number(ref) and ref == 0:
+        return None
+    return None
+
+
+def difference(r):
+    if r["note"] is not None:
+        return r["note"]
+    parts = []
+    for method in ("sph", "fvm"):
+        rel = relative_difference(r, method)
+        if rel is not None:
+            parts.append(f"{method.upper()} {100 * rel:+.1f}%")
+    return ", ".join(parts)
