@@ -7,11 +7,18 @@
 // rho are superficial densities. With grad_a W_ab = F(r) r_ab both terms are
 // antisymmetric in (a, b), so one evaluation serves both particles of a pair.
 // Optional density diffusion (delta-SPH, Molteni & Colagrossi 2009) with the
-// hydrostatic part taken out (Fourtakas et al. 2019), as DualSPHysics does:
-//   D rho_a / Dt += 2 delta h c sum_b V_b psi_ab F,
-//   psi_ab = (rho_a - rho_b) - rho0 g . r_ab / c^2
-// It damps the odd-even density modes that the continuity equation alone
-// never dissipates; delta = 0 (the paper's model) switches it off.
+// hydrostatic part taken out (Fourtakas et al. 2019), adapted to the
+// superficial-density form: the diffused quantity is the physical density
+// rho_bar/eps (which eq:state makes uniform at rest whatever eps is), and the
+// flux between a and b is weighted by the mean fluid fraction of the pair,
+// so the term is the discrete div(eps grad(rho_bar/eps)):
+//   D rho_bar_a / Dt += 2 delta h c sum_b eps_ab V_b psi_ab F,
+//   psi_ab = (rho_bar_a/eps_a - rho_bar_b/eps_b) - rho0 g . r_ab / c^2,
+//   eps_ab = (eps_a + eps_b) / 2,  V_b = m_b / rho_bar_b.
+// Antisymmetric (sum_a V_a D rho_bar_a/Dt = 0). With eps = 1 it is the
+// Molteni-Colagrossi term as DualSPHysics writes it. It damps the odd-even
+// density modes that the continuity equation alone never dissipates;
+// delta = 0 (the paper's model) switches it off.
 #pragma once
 #include "vec3.hpp"
 
@@ -24,7 +31,9 @@ struct PairInput {
   double pressure_over_density2;  // p / rho_bar^2
   double inverse_density;         // 1 / rho_bar
   double mass;
-  double density;                 // rho_bar; 80 bytes in all
+  double physical_density;        // rho_bar / eps
+  double fluid_fraction;          // eps; 88 bytes in all
+  double superficial_density() const { return fluid_fraction * physical_density; }
 };
 
 struct DensityDiffusion {
@@ -49,7 +58,9 @@ inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, doub
   rate_a.density_rate += b.mass * u_dot_grad;
   rate_b.density_rate += a.mass * u_dot_grad;
   if constexpr (with_diffusion) {
-    const double psi = diffusion.coefficient * F * (a.density - b.density - dot(diffusion.hydrostatic, d));
+    const double eps_ab = 0.5 * (a.fluid_fraction + b.fluid_fraction);
+    const double psi = diffusion.coefficient * eps_ab * F *
+                       (a.physical_density - b.physical_density - dot(diffusion.hydrostatic, d));
     rate_a.density_rate += b.mass * b.inverse_density * psi;
     rate_b.density_rate -= a.mass * a.inverse_density * psi;
   }

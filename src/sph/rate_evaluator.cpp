@@ -135,8 +135,8 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
           const std::int32_t qb = wall_index[b];
           if (qa >= 0 || qb >= 0) {
             // Randles & Libersky: G = sum V_b (p_b - p_a) grad_a W, M = sum V_b (r_b - r_a) (x) grad_a W.
-            const double p_diff = pb.pressure_over_density2 * pb.density * pb.density -
-                                  pa.pressure_over_density2 * pa.density * pa.density;
+            const double rho_b = pb.superficial_density(), rho_a = pa.superficial_density();
+            const double p_diff = pb.pressure_over_density2 * rho_b * rho_b - pa.pressure_over_density2 * rho_a * rho_a;
             const double dd[6] = {d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
             if (qa >= 0) {
               const double w = -pb.mass * pb.inverse_density * F;
@@ -249,9 +249,9 @@ void RateEvaluator::evaluate(FluidParticles& p, const NeighbourList& list, const
   const auto& eos = parameters_.eos;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    const double rho = p.density[a];
-    p.pressure[a] = eos.pressure(rho, p.fluid_fraction[a]);  // eq:state
-    inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho};
+    const double rho = p.density[a], eps = p.fluid_fraction[a];
+    p.pressure[a] = eos.pressure(rho, eps);  // eq:state
+    inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho / eps, eps};
   }
   const bool gradient = parameters_.tangential_pressure_gradient && !list.wall_particles().empty();
   if (gradient) {
