@@ -10,7 +10,7 @@ Checks file (TOML):
   column = "laden_fvm"            # laden_sph | laden_fvm | analytic
   reference = "analytic"          # another column of the row, or a number
   tolerance = 0.03                # |value - reference| <= tolerance (* |reference| when relative)
-  kind = "relative"               # relative | absolute
+  kind = "relative"               # relative | absolute | below | above (value < or > reference; tolerance 0)
   reason = "why this tolerance"
   [[unchecked]]
   row = "time_to_bottom"
@@ -25,6 +25,7 @@ import sys
 import tomllib
 
 COLUMNS = ("paper", "laden_sph", "laden_fvm", "analytic")
+KINDS = ("relative", "absolute", "below", "above")
 
 
 def number(text):
@@ -44,8 +45,8 @@ def load_checks(path):
                 raise ValueError(f"{path}: check {i + 1} ({c.get('row', '?')}): missing key '{key}'")
         if c["column"] not in COLUMNS:
             raise ValueError(f"{path}: check {c['row']}: column = '{c['column']}', expected one of {COLUMNS}")
-        if c.get("kind", "relative") not in ("relative", "absolute"):
-            raise ValueError(f"{path}: check {c['row']}: kind = '{c['kind']}', expected relative or absolute")
+        if c.get("kind", "relative") not in KINDS:
+            raise ValueError(f"{path}: check {c['row']}: kind = '{c['kind']}', expected one of {KINDS}")
         if not isinstance(c["tolerance"], (int, float)) or c["tolerance"] < 0:
             raise ValueError(f"{path}: check {c['row']}: tolerance = {c['tolerance']!r}, expected a number >= 0")
     return checks, data.get("unchecked", [])
@@ -63,7 +64,12 @@ def evaluate(check, rows):
         return None, reference, None, False, f"{check['column']} is '{r[check['column']]}'"
     if reference is None:
         return value, None, None, False, f"reference {ref} is '{r.get(ref)}'"
-    relative = check.get("kind", "relative") == "relative"
+    kind = check.get("kind", "relative")
+    if kind == "below":
+        return value, reference, value - reference, value < reference, ""
+    if kind == "above":
+        return value, reference, value - reference, value > reference, ""
+    relative = kind == "relative"
     deviation = abs(value - reference) / abs(reference) if relative and reference != 0 else abs(value - reference)
     return value, reference, deviation, deviation <= check["tolerance"], ""
 
@@ -89,10 +95,12 @@ def main():
     for c in checks:
         value, reference, deviation, passed, note = evaluate(c, rows)
         failures += not passed
-        relative = c.get("kind", "relative") == "relative"
+        kind = c.get("kind", "relative")
+        relative = kind == "relative"
         show = (lambda x: "-" if x is None else f"{x:.5g}")
         dev = "-" if deviation is None else (f"{100 * deviation:.2f}%" if relative else f"{deviation:.3g}")
-        tol = f"{100 * c['tolerance']:.2f}%" if relative else f"{c['tolerance']:.3g}"
+        tol = {"relative": f"{100 * c['tolerance']:.2f}%", "absolute": f"{c['tolerance']:.3g}",
+               "below": "< ref", "above": "> ref"}[kind]
         print(line.format(c["row"], c["column"].replace("laden_", ""), show(value), show(reference), dev, tol,
                           "ok" if passed else "FAIL", note or c["reason"]))
     for u in unchecked:

@@ -53,6 +53,16 @@ def block_superficial_density(runs, name="block_settling_sph"):
     return sum(values) / len(values) if values else NA
 
 
+def raised_hydrostatic(runs, name, raised=True):
+    """rho_f g depth at the lowest slab of the fluid-only level, plus (raised) the
+    rise rho_f g V_s / A of the level the block displaces (an SPH free surface)."""
+    p = runs.table(name, "profiles/pressure_init.csv")
+    if p is None:
+        return Missing("not run")
+    rise = runs.result(name, "bottom_pressure_increase_expected") if raised else 0.0
+    return p["p_hydrostatic"][0] + rise if is_number(rise) else rise
+
+
 def rows(runs):
     out = []
     out.append(row("poiseuille_l2", "Poiseuille: largest relative L2 error of the three profiles",
@@ -80,6 +90,14 @@ def rows(runs):
                            runs.result(f"single_d{d}_{mode}_fvm", "terminal_velocity"), analytic,
                            ref_fvm=runs.result(f"single_d{d}_oneway_fvm", "analytic_terminal_velocity")
                            if mode == "oneway" else None, unit="m/s"))
+    for d in DIAMETERS_MM:
+        ratio = [_ratio(runs.result(f"single_d{d}_twoway_{m}", "terminal_velocity"),
+                        runs.result(f"single_d{d}_oneway_{m}", "terminal_velocity")) for m in ("sph", "fvm")]
+        out.append(row(f"twoway_over_oneway_d{d}", f"terminal velocity two-way / one-way, d = {d} mm",
+                       "below 1 (SPH), above 1 (FVM)" if d == 8 else "about 1", ratio[0], ratio[1], 1.0))
+    out.append(row("in_cell_terminal_velocity_d8", "FVM terminal velocity of the d = 8 mm sphere while inside one cell",
+                   "analytic at eps = 0.935", NA, runs.result("single_d8_oneway_fvm", "in_cell_terminal_velocity"),
+                   runs.result("single_d8_oneway_fvm", "in_cell_analytic_terminal_velocity"), unit="m/s"))
     out.append(row("block_flow_velocity", "porous block flow: steady velocity", "0.896 (SPH), 0.953 (FVM)",
                    runs.result("block_flow_sph", "steady_velocity"), runs.result("block_flow_fvm", "steady_velocity"),
                    runs.result("block_flow_sph", "analytic_velocity_uniform"), ref_sph=0.896, ref_fvm=0.953, unit="m/s"))
@@ -93,9 +111,11 @@ def rows(runs):
     out.append(row("block_superficial_density", "superficial density in the middle of the block after initialisation",
                    779, block_superficial_density(runs), NA,
                    _times(1000.0, runs.result("block_settling_sph", "lattice_fluid_fraction")), unit="kg/m^3"))
-    out.append(row("bottom_pressure_init", "bottom pressure after initialisation", 2780,
+    out.append(row("bottom_pressure_init", "bottom pressure after initialisation (lowest slab)", 2780,
                    runs.result("block_settling_sph", "bottom_pressure_init"),
-                   runs.result("block_settling_fvm", "bottom_pressure_init"), NA, ref_sph=2780, unit="Pa"))
+                   runs.result("block_settling_fvm", "bottom_pressure_init"),
+                   raised_hydrostatic(runs, "block_settling_sph"),
+                   ref_fvm=raised_hydrostatic(runs, "block_settling_fvm", raised=False), unit="Pa"))
     out.append(row("bottom_pressure_increase", "bottom pressure increase from the block", "82 (expected 115)",
                    runs.result("block_settling_sph", "bottom_pressure_increase_init"),
                    runs.result("block_settling_fvm", "bottom_pressure_increase_init"),
@@ -146,6 +166,10 @@ def rows(runs):
     return out
 
 
+def _ratio(a, b):
+    return a / b if is_number(a) and is_number(b) and b != 0 else (a if not is_number(a) else b)
+
+
 def _times(factor, value):
     return factor * value if is_number(value) else value
 
@@ -163,18 +187,20 @@ def fmt(v, digits=4):
 
 
 def reference(r, method):
+    """(value, label) the difference column compares the method's value with."""
     ref = r["ref_" + method]
-    if ref is None:
-        ref = r["analytic"] if is_number(r["analytic"]) else r["paper"]
-    return ref
+    if ref is not None:
+        paper_number = ref in (r["paper"], 0.896, 0.953) and not isinstance(ref, Missing)
+        return ref, "paper" if paper_number else "own analytic"
+    if is_number(r["analytic"]):
+        return r["analytic"], "analytic"
+    return r["paper"], "paper"
 
 
 def relative_difference(r, method):
-    v, ref = r[method], reference(r, method)
+    v, ref = r[method], reference(r, method)[0]
     if is_number(v) and is_number(ref) and ref != 0:
         return (v - ref) / ref
-    if is_number(v) and is_number(ref) and ref == 0:
-        return None
     return None
 
 
@@ -185,5 +211,5 @@ def difference(r):
     for method in ("sph", "fvm"):
         rel = relative_difference(r, method)
         if rel is not None:
-            parts.append(f"{method.upper()} {100 * rel:+.1f}%")
+            parts.append(f"{method.upper()} {100 * rel:+.1f}% vs {reference(r, method)[1]}")
     return ", ".join(parts)
