@@ -188,6 +188,7 @@ double FvmSolver::continuity_residual_of(double dt) const {
   const std::array<int, 3> n = grid_.cells();
   const auto& eps = state_.fluid_fraction;
   const auto& eps_old = state_.fluid_fraction_old;
+  const auto& u_star = work_->velocity_star;
   const double V = grid_.cell_volume();
   double worst_residual = 0.0, worst_scale = 0.0;
   for (int k = 0; k < n[2]; ++k)
@@ -195,17 +196,19 @@ double FvmSolver::continuity_residual_of(double dt) const {
       for (int i = 0; i < n[0]; ++i) {
         const std::size_t q = grid_.at(i, j, k);
         const double change = V * (eps[q] - eps_old[q]) / dt;
-        double net = 0.0, scale = std::abs(change);
+        double net = 0.0, scale = std::abs(change), scale_star = std::abs(change);
         for (int a = 0; a < 3; ++a) {
           const std::size_t s = grid_.stride(a);
           const double area = V / grid_.h(a);
-          const double hi = area * 0.5 * (eps[q] + eps[q + s]) * state_.velocity[a][q + s];
-          const double lo = area * 0.5 * (eps[q - s] + eps[q]) * state_.velocity[a][q];
+          const double eps_hi = 0.5 * (eps[q] + eps[q + s]), eps_lo = 0.5 * (eps[q - s] + eps[q]);
+          const double hi = area * eps_hi * state_.velocity[a][q + s];
+          const double lo = area * eps_lo * state_.velocity[a][q];
           net += hi - lo;
           scale += std::abs(hi) + std::abs(lo);
+          scale_star += area * (std::abs(eps_hi * u_star[a][q + s]) + std::abs(eps_lo * u_star[a][q]));
         }
         worst_residual = std::max(worst_residual, std::abs(change + net));
-        worst_scale = std::max(worst_scale, scale);
+        worst_scale = std::max({worst_scale, scale, scale_star});
       }
   return worst_scale > 0.0 ? worst_residual / worst_scale : 0.0;
 }

@@ -94,7 +94,11 @@ class FvmSolver {
   // eps of the cell containing x (the paper's eps_i for a particle at x).
   double fluid_fraction_at(const Vec3& x) const;
   // max_c |V d(eps)/dt + sum_f A eps_f u_f| / max_c (sum_f A |eps_f u_f| + V |d(eps)/dt|)
-  // for the last step (0 before the first).
+  // for the last step (0 before the first); the scale is the larger of the terms
+  // after the projection and before it (with u*, what the projection balanced), so a
+  // step that brings the flow to rest (no eps change: the displacement flow stops)
+  // is not measured against round-off.
+
   double continuity_residual() const;
   Vec3 mean_velocity() const;             // cell-volume average of u
   Vec3 mean_superficial_velocity() const; // cell-volume average of eps u

@@ -79,14 +79,14 @@ TEST(FvmDemPorousBlockSettling, SettlingVelocityAndPressureDifference) {
     std::printf("  layer eps %.4f - %.4f\n", range[0].get<double>(), range[1].get<double>());
   EXPECT_LT(std::abs(v - measured) / measured, 0.03);
   EXPECT_LT(std::abs(dp - dp_analytic) / dp_analytic, 0.01);
-  // The continuity check of this case is DISABLED_ContinuityWhileTheBlockSettles below: it
-  // fails (worst relative residual 1.0, cause not found yet; the moving-spheres test of the
-  // FVM module holds 3.5e-14). Recorded as an open defect of issue 5, not hidden.
 }
 
-// Known failure, kept so it can be run and fixed: the discrete eq:continuity residual while
-// the block settles (periodic sides, open top, two-way eps and d(eps)/dt).
-TEST(FvmDemPorousBlockSettling, DISABLED_ContinuityWhileTheBlockSettles) {
+// The discrete eq:continuity residual after every step while the block settles (periodic sides, open
+// top, two-way eps and d(eps)/dt from the transfer grid). Measured 3.1e-9 at the default pressure
+// tolerance 1e-8. (It read 1.0 when the residual was scaled by the fluxes after the projection only:
+// in a step where no sub-cell flips, eps does not change, the projection stops the displacement flow
+// and the final fluxes are round-off, 1e-12 m/s.)
+TEST(FvmDemPorousBlockSettling, ContinuityWhileTheBlockSettles) {
   const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"),
                                         {"case.end_time=1.2", "fvm.max_dt=2.0e-3"}, output("block_settling_continuity"));
   ASSERT_EQ(s["exit_code"], 0);
