@@ -8,7 +8,8 @@ Checks file (TOML):
   [[check]]
   row = "block_flow_velocity"     # id column of summary.csv
   column = "laden_fvm"            # laden_sph | laden_fvm | analytic
-  reference = "analytic"          # another column of the row, or a number
+  reference = "analytic"          # another column of the row, "own" (the reference the
+                                  # report's difference uses for that method), or a number
   tolerance = 0.03                # |value - reference| <= tolerance (* |reference| when relative)
   kind = "relative"               # relative | absolute | below | above (value < or > reference; tolerance 0)
   reason = "why this tolerance"
@@ -59,6 +60,8 @@ def evaluate(check, rows):
         return None, None, None, False, "row not in summary.csv"
     value = number(r[check["column"]])
     ref = check["reference"]
+    if ref == "own":
+        ref = check["column"].replace("laden_", "") + "_reference"
     reference = number(r.get(ref)) if isinstance(ref, str) else float(ref)
     if value is None:
         return None, reference, None, False, f"{check['column']} is '{r[check['column']]}'"

@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import paper_discussion  # noqa: E402
 import paper_figures as figs  # noqa: E402
 from paper_runs import Runs, timings  # noqa: E402
-from paper_table import difference, fmt, rows  # noqa: E402
+from paper_table import difference, fmt, reference, rows  # noqa: E402
 
 COLUMNS = ("paper", "sph", "fvm", "analytic")
 
@@ -70,25 +70,29 @@ def figures():
 def write_csv(path, table):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["id", "quantity", "paper", "laden_sph", "laden_fvm", "analytic", "difference"])
+        w.writerow(["id", "quantity", "paper", "laden_sph", "laden_fvm", "analytic", "difference", "sph_reference",
+                    "fvm_reference"])
         for r in table:
-            w.writerow([r["id"], r["quantity"], *(fmt(r[c], 6) for c in COLUMNS), difference(r)])
+            w.writerow([r["id"], r["quantity"], *(fmt(r[c], 6) for c in COLUMNS), difference(r),
+                        *(fmt(reference(r, m)[0], 6) for m in ("sph", "fvm"))])
 
 
 def timing_table(report):
     rows_ = timings(report / "runs")
     if not rows_:
         return ""
-    cpu = [float(r["cpu_seconds"]) for r in rows_ if r["cpu_seconds"] not in ("", "-1.0")]
+    cpu = [r["cpu_seconds"] for r in rows_ if isinstance(r["cpu_seconds"], (int, float)) and r["cpu_seconds"] > 0]
     parts = ["<h2>Runs</h2><table border=1 cellpadding=3><tr><th>run</th><th>status</th><th>CPU s</th>"
              "<th>wall s</th><th>threads</th></tr>"]
     for r in rows_:
-        parts.append("<tr>" + "".join(f"<td>{html.escape(r[k] or '')}</td>" for k in
-                                      ("name", "status", "cpu_seconds", "wall_seconds", "threads")) + "</tr>")
+        cells = (r["name"], r["status"], *(f"{r[k]:.1f}" if isinstance(r[k], float) else str(r[k] or "")
+                                           for k in ("cpu_seconds", "wall_seconds")), str(r["threads"] or ""))
+        parts.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
     parts.append("</table>")
     if cpu:
         parts.append(f"<p>CPU time in all: {sum(cpu):.0f} s; longest run {max(cpu):.0f} s; on 2 quiet cores the "
-                     f"campaign needs {max(sum(cpu) / 2, max(cpu)):.0f} to {sum(cpu) / 2 + max(cpu) / 2:.0f} s.</p>")
+                     f"campaign needs {max(sum(cpu) / 2, max(cpu)):.0f} to {sum(cpu) / 2 + max(cpu) / 2:.0f} s "
+                     "(wall times above are as measured, on a machine that may have been loaded).</p>")
     return "\n".join(parts)
 
 

@@ -100,9 +100,15 @@ class Runs:
 
 
 def timings(root: pathlib.Path):
-    """Rows of runs/timings.csv (name, status, cpu_seconds, wall_seconds, threads)."""
-    path = pathlib.Path(root) / "timings.csv"
-    if not path.exists():
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    """One row per run folder: name, status, CPU and wall seconds (from the
+    runs/<name>.timing.json the campaign keeps), threads."""
+    root = pathlib.Path(root)
+    out = []
+    for folder in sorted(p for p in root.iterdir() if p.is_dir()) if root.exists() else []:
+        timing = root / (folder.name + ".timing.json")
+        t = json.loads(timing.read_text()) if timing.exists() else {}
+        summary = folder / "summary.json"
+        status = json.loads(summary.read_text()).get("status", "?") if summary.exists() else "no summary"
+        out.append(dict(name=folder.name, status=status, cpu_seconds=t.get("cpu_seconds"),
+                        wall_seconds=t.get("wall_seconds"), threads=t.get("threads")))
+    return out

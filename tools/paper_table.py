@@ -88,8 +88,7 @@ def rows(runs):
             out.append(row(f"terminal_velocity_d{d}_{mode}", f"terminal velocity, d = {d} mm, {mode.replace('way', '-way')}",
                            paper, runs.result(f"single_d{d}_{mode}_sph", "terminal_velocity"),
                            runs.result(f"single_d{d}_{mode}_fvm", "terminal_velocity"), analytic,
-                           ref_fvm=runs.result(f"single_d{d}_oneway_fvm", "analytic_terminal_velocity")
-                           if mode == "oneway" else None, unit="m/s"))
+                           ref_fvm=runs.result(f"single_d{d}_oneway_fvm", "analytic_terminal_velocity"), unit="m/s"))
     for d in DIAMETERS_MM:
         ratio = [_ratio(runs.result(f"single_d{d}_twoway_{m}", "terminal_velocity"),
                         runs.result(f"single_d{d}_oneway_{m}", "terminal_velocity")) for m in ("sph", "fvm")]
@@ -100,9 +99,9 @@ def rows(runs):
                    runs.result("single_d8_oneway_fvm", "in_cell_analytic_terminal_velocity"), unit="m/s"))
     out.append(row("block_flow_velocity", "porous block flow: steady velocity", "0.896 (SPH), 0.953 (FVM)",
                    runs.result("block_flow_sph", "steady_velocity"), runs.result("block_flow_fvm", "steady_velocity"),
-                   runs.result("block_flow_sph", "analytic_velocity_uniform"), ref_sph=0.896, ref_fvm=0.953, unit="m/s"))
+                   either(runs, "block_flow", "analytic_velocity_uniform"), ref_sph=0.896, ref_fvm=0.953, unit="m/s"))
     out.append(row("block_flow_analytic_uniform", "porous block flow: analytic velocity at eps = 0.779", 0.856, NA, NA,
-                   runs.result("block_flow_sph", "analytic_velocity_uniform"), unit="m/s"))
+                   either(runs, "block_flow", "analytic_velocity_uniform"), unit="m/s"))
     out.append(row("block_flow_vs_own_eps", "porous block flow: steady velocity against the analytic one at the "
                    "method's own layer eps", "FVM overlaps; SPH within 1%",
                    runs.result("block_flow_sph", "steady_velocity"), runs.result("block_flow_fvm", "steady_velocity"), NA,
@@ -122,14 +121,15 @@ def rows(runs):
                    runs.result("block_settling_sph", "bottom_pressure_increase_expected"), unit="Pa"))
     out.append(row("time_to_bottom", "block settling: time from release to the bottom wall", 3.14,
                    runs.result("block_settling_sph", "time_to_bottom"), runs.result("block_settling_fvm", "time_to_bottom"),
-                   runs.result("block_settling_sph", "analytic_time_to_bottom_measured"), unit="s"))
+                   runs.result("block_settling_sph", "analytic_time_to_bottom_measured"),
+                   ref_fvm=runs.result("block_settling_fvm", "analytic_time_to_bottom_measured"), unit="s"))
     out.append(row("settling_velocity", "block settling velocity (steady part)", "about 2% off analytic (SPH eps)",
                    runs.result("block_settling_sph", "settling_velocity"),
                    runs.result("block_settling_fvm", "settling_velocity"),
                    runs.result("block_settling_sph", "analytic_settling_velocity_measured"),
                    ref_fvm=runs.result("block_settling_fvm", "analytic_settling_velocity_measured"), unit="m/s"))
     out.append(row("settling_velocity_uniform", "analytic block settling velocity at eps = 0.779", NA, NA, NA,
-                   runs.result("block_settling_sph", "analytic_settling_velocity_uniform"), unit="m/s"))
+                   either(runs, "block_settling", "analytic_settling_velocity_uniform"), unit="m/s"))
     for label, layers, paper in (("outer", (1, 10), "0.778-0.929"), ("middle", range(3, 9), "0.776-0.788")):
         rng = layer_range(runs, "block_settling_fvm", layers)
         out.append(row(f"fvm_layer_eps_{label}", f"FVM layer fluid fraction during settling, {label} layers "
@@ -139,7 +139,8 @@ def rows(runs):
                    "SPH about 5% off analytic; FVM overlaps",
                    runs.result("block_settling_sph", "pressure_difference_mean"),
                    runs.result("block_settling_fvm", "pressure_difference_mean"),
-                   runs.result("block_settling_sph", "pressure_difference_analytic"), unit="Pa"))
+                   runs.result("block_settling_sph", "pressure_difference_analytic"),
+                   ref_fvm=runs.result("block_settling_fvm", "pressure_difference_analytic"), unit="Pa"))
     out.append(row("pressure_difference_fluctuation", "pressure difference: relative standard deviation",
                    "quite big (SPH); none (FVM)",
                    runs.result("block_settling_sph", "pressure_difference_fluctuation"),
@@ -164,6 +165,12 @@ def rows(runs):
                    runs.result("block_settling_sph_delta", "pressure_difference_mean"), NA,
                    runs.result("block_settling_sph_delta", "pressure_difference_analytic"), unit="Pa"))
     return out
+
+
+def either(runs, prefix, key):
+    """The key from the SPH run of the case, else from its FVM run."""
+    v = runs.result(prefix + "_sph", key)
+    return v if is_number(v) else runs.result(prefix + "_fvm", key)
 
 
 def _ratio(a, b):
