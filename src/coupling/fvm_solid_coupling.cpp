@@ -23,25 +23,44 @@ Vec3 cell_interstitial_velocity(const fvm::FvmSolver& fluid, const std::array<in
   return u;
 }
 
+std::array<int, 3> cell_index(const fvm::Grid& grid, std::size_t cell) {
+  const std::size_t nx = grid.n(0), ny = grid.n(1);
+  return {int(cell % nx), int((cell / nx) % ny), int(cell / (nx * ny))};
+}
+
 }  // namespace
 
-FvmSolidCoupling::FvmSolidCoupling(const fvm::Grid& grid, int subcells_per_axis, fvm::VelocitySampling sampling,
-                                   std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity)
+FvmSolidCoupling::FvmSolidCoupling(const fvm::Grid& grid, const PorosityMappingSettings& porosity,
+                                   fvm::VelocitySampling sampling, std::unique_ptr<DragLaw> drag, double fluid_density,
+                                   double fluid_viscosity)
     : grid_(grid),
       transfer_(grid.lo(), grid.hi(), grid.cells(), {grid.periodic(0), grid.periodic(1), grid.periodic(2)},
-                subcells_per_axis),
+                porosity.subcells_per_axis),
+      mapping_(porosity.mapping),
       sampling_(sampling),
       drag_(std::move(drag)),
       fluid_fraction_(grid.cell_count(), 1.0) {
   physics_.fluid_density = fluid_density;
   physics_.fluid_viscosity = fluid_viscosity;
+  if (mapping_ == PorosityMapping::smoothed)
+    kernel_ = std::make_unique<PorositySmoothedKernel>(grid.lo(), grid.hi(), grid.cells(),
+                                                       std::array<bool, 3>{grid.periodic(0), grid.periodic(1),
+                                                                           grid.periodic(2)},
+                                                       porosity.half_width);
+}
+
+double FvmSolidCoupling::total_solid_volume() const {
+  double sum = 0.0;
+  for (double eps : fluid_fraction_) sum += 1.0 - eps;
+  return sum * grid_.cell_volume();
 }
 
 void FvmSolidCoupling::update_fluid_fraction(const dem::ParticleStore& solids) {
   const std::size_t n = solids.owned();
   centres_.assign(solids.position.begin(), solids.position.begin() + n);
   radii_.assign(solids.radius.begin(), solids.radius.begin() + n);
-  transfer_.compute(centres_, radii_, fluid_fraction_);
+  if (kernel_) kernel_->compute(centres_, radii_, fluid_fraction_);
+  else transfer_.compute(centres_, radii_, fluid_fraction_);
 }
 
 void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleStore& solids, const Vec3& gravity_now) {
@@ -52,6 +71,7 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
   cell_of_solid_.resize(n);
   coefficient_.resize(n);
   solid_velocity_.assign(solids.velocity.begin(), solids.velocity.begin() + n);
+  solid_position_.assign(solids.position.begin(), solids.position.begin() + n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = solids.position[i];
     const auto ijk = grid_.cell_of(x);
@@ -59,9 +79,21 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
     cell_of_solid_[i] = c;
     FluidAtSolid& s = samples_[i];
     s.in_fluid = true;
-    s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
-    s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? cell_interstitial_velocity(fluid, ijk)
-                                                                : fluid.velocity_at(x, sampling_);
+    if (kernel_) {
+      // eps_i and u_f,i with the weights that spread the sphere's volume (and its F_D back).
+      double eps = 0.0;
+      Vec3 u;
+      kernel_->for_each_weight(x, [&](std::size_t cell, double w) {
+        eps += w * fluid_fraction_[cell];
+        if (sampling_ == fvm::VelocitySampling::cell) u += w * cell_interstitial_velocity(fluid, cell_index(grid_, cell));
+      });
+      s.fluid_fraction = eps;
+      s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? u : fluid.velocity_at(x, sampling_);
+    } else {
+      s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
+      s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? cell_interstitial_velocity(fluid, ijk)
+                                                                  : fluid.velocity_at(x, sampling_);
+    }
     const double d = 2.0 * solids.radius[i];
     interactions_[i] = interaction_force(*drag_, s, solids.velocity[i], d, solids.volume[i], physics_);
     DragInput in;
@@ -79,6 +111,13 @@ void FvmSolidCoupling::momentum_source(std::vector<Vec3>& S, std::vector<double>
   S.assign(grid_.cell_count(), Vec3{});
   K.assign(grid_.cell_count(), 0.0);
   for (std::size_t i = 0; i < cell_of_solid_.size(); ++i) {
+    if (kernel_) {
+      kernel_->for_each_weight(solid_position_[i], [&](std::size_t c, double w) {
+        K[c] += w * coefficient_[i] * inverse_volume;
+        S[c] += w * coefficient_[i] * inverse_volume * solid_velocity_[i];
+      });
+      continue;
+    }
     const std::size_t c = cell_of_solid_[i];
     K[c] += coefficient_[i] * inverse_volume;
     S[c] += coefficient_[i] * inverse_volume * solid_velocity_[i];

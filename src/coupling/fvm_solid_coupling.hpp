@@ -10,6 +10,10 @@
 //     over the spheres whose centre is in the cell, split as
 //     -f_int = S - K u with K_c = sum beta_i / V_c, S_c = sum beta_i v_i / V_c
 //     (F_D = beta (u_f - v), the implicit part as OpenFOAM's forceSuSp).
+// With the smoothed mapping (fvm.porosity.mapping = "smoothed",
+// porosity_smoothed_kernel.hpp) one set of kernel weights per sphere gives
+// eps_c, eps_i and u_f,i at the sphere, and the share of its F_D (and of K, S)
+// each cell receives, instead of "the cell containing the centre".
 #pragma once
 #include <memory>
 #include <vector>
@@ -18,16 +22,25 @@
 #include "fvm_solver.hpp"
 #include "interaction_force.hpp"
 #include "particle_store.hpp"
+#include "porosity_smoothed_kernel.hpp"
 #include "porosity_transfer_grid.hpp"
 
 namespace laden::coupling {
 
+enum class PorosityMapping { transfer_grid, smoothed };
+
+struct PorosityMappingSettings {
+  PorosityMapping mapping = PorosityMapping::transfer_grid;
+  int subcells_per_axis = 40;  // transfer grid
+  Vec3 half_width;             // smoothed: kernel half-width per axis, m
+};
+
 class FvmSolidCoupling {
  public:
-  FvmSolidCoupling(const fvm::Grid& grid, int subcells_per_axis, fvm::VelocitySampling sampling,
+  FvmSolidCoupling(const fvm::Grid& grid, const PorosityMappingSettings& porosity, fvm::VelocitySampling sampling,
                    std::unique_ptr<DragLaw> drag, double fluid_density, double fluid_viscosity);
 
-  // eps per cell (compact) from the transfer grid for the owned solids.
+  // eps per cell (compact) from the mapping for the owned solids.
   void update_fluid_fraction(const dem::ParticleStore& solids);
   const std::vector<double>& fluid_fraction() const { return fluid_fraction_; }
   void restore_fluid_fraction(std::vector<double> eps) { fluid_fraction_ = std::move(eps); }
@@ -45,10 +58,14 @@ class FvmSolidCoupling {
 
   const DragLaw& drag() const { return *drag_; }
   const PorosityTransferGrid& transfer_grid() const { return transfer_; }
+  PorosityMapping mapping() const { return mapping_; }
+  double total_solid_volume() const;  // sum_c (1 - eps_c) V_c of the last update
 
  private:
   fvm::Grid grid_;
   PorosityTransferGrid transfer_;
+  PorosityMapping mapping_;
+  std::unique_ptr<PorositySmoothedKernel> kernel_;
   fvm::VelocitySampling sampling_;
   std::unique_ptr<DragLaw> drag_;
   InteractionPhysics physics_;
@@ -60,6 +77,7 @@ class FvmSolidCoupling {
   std::vector<std::size_t> cell_of_solid_;  // cell containing each solid at the last sample()
   std::vector<double> coefficient_;         // beta_i of the last sample()
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
+  std::vector<Vec3> solid_position_;        // x_i of the last sample() (smoothed mapping)
 };
 
 }  // namespace laden::coupling

@@ -103,4 +103,28 @@ void LayerFractionRecord::load(io::CheckpointReader& in) {
   for (auto& e : eps_) e = in.array<double>();
 }
 
+void BlockVelocityRecord::observe(const CoupledProbe& probe, int axis, double down) {
+  const auto& s = probe.solids();
+  const double v = s.clumps().empty() ? s.particles().velocity[0][axis] : s.clumps().velocity(0)[axis];
+  time_.push_back(probe.time());
+  speed_.push_back(down * v);
+}
+
+void BlockVelocityRecord::finish(nlohmann::json& results) const {
+  if (!results.contains("window") || !results["window"][0].is_number() || !results["window"][1].is_number()) return;
+  const double t0 = results["window"][0].get<double>(), t1 = results["window"][1].get<double>();
+  double lo = INFINITY, hi = -INFINITY, sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < time_.size(); ++k) {
+    if (time_[k] < t0 || time_[k] > t1) continue;
+    lo = std::min(lo, speed_[k]), hi = std::max(hi, speed_[k]), sum += speed_[k], ++n;
+  }
+  if (n == 0) return;
+  results["velocity_range"] = {lo, hi};
+  results["velocity_oscillation"] = (hi - lo) / (sum / double(n));
+}
+
+void BlockVelocityRecord::save(io::CheckpointWriter& out) const { out.array(time_), out.array(speed_); }
+void BlockVelocityRecord::load(io::CheckpointReader& in) { time_ = in.array<double>(), speed_ = in.array<double>(); }
+
 }  // namespace laden::run

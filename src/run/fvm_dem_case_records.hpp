@@ -6,7 +6,11 @@
 //   LayerFractionRecord    (porous_block_settling) eps of each layer of
 //                          spheres over time, profiles/layer_eps_vs_time.csv,
 //                          and each layer's range (the paper: 0.778-0.929 at the
-//                          top and bottom layers, 0.776-0.788 in the middle).
+//                          top and bottom layers, 0.776-0.788 in the middle);
+//   BlockVelocityRecord    (porous_block_settling) velocity_oscillation: the
+//                          peak-to-peak change of the block velocity over the
+//                          analysis window of steady settling, over its mean
+//                          (issue 6: transfer grid against smoothed mapping).
 #pragma once
 #include <vector>
 
@@ -45,6 +49,19 @@ class LayerFractionRecord {
   std::vector<std::vector<std::int64_t>> ids_;
   std::vector<double> time_;
   std::vector<std::vector<double>> eps_;  // per layer, per sample
+};
+
+class BlockVelocityRecord {
+ public:
+  // After release: the speed of the block (clump 0, or sphere 0) along gravity.
+  void observe(const CoupledProbe& probe, int axis, double down);
+  // Reads the analysis window results["window"]; adds velocity_oscillation and velocity_range.
+  void finish(nlohmann::json& results) const;
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
+
+ private:
+  std::vector<double> time_, speed_;
 };
 
 }  // namespace laden::run

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include <fmt/format.h>
@@ -50,7 +51,7 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     dem_ = std::make_unique<dem::DemSolver>(domain, std::move(setup.model), setup.settings, std::move(setup.particles));
 
     coupling_ = std::make_unique<coupling::FvmSolidCoupling>(
-        fluid_.grid(), static_cast<int>(config.integer("fvm.subcells")), fvm_velocity_sampling(config),
+        fluid_.grid(), fvm_porosity_mapping_from_config(config, fluid_.grid()), fvm_velocity_sampling(config),
         coupling::make_drag_law_registry().make(config.string("coupling.drag"), config), fluid_.settings().density,
         fluid_.settings().viscosity);
     coupling_->update_fluid_fraction(dem_->particles());
@@ -152,7 +153,10 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     if (analysis_) analysis_->observe(*this, out);
     if (time_ <= settings_.release_time) return;
     if (kind_ == "single_particle") in_cell_.observe(*this, fluid_.grid(), axis_, down_);
-    if (kind_ == "porous_block_settling") layers_.observe(*this, axis_);
+    if (kind_ == "porous_block_settling") {
+      layers_.observe(*this, axis_);
+      block_velocity_.observe(*this, axis_, down_);
+    }
   }
 
   void save(io::CheckpointWriter& out) const override {
@@ -168,6 +172,7 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     if (analysis_) analysis_->save(out);
     in_cell_.save(out);
     layers_.save(out);
+    block_velocity_.save(out);
     out.tag("end");
   }
 
@@ -185,6 +190,7 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     if (analysis_) analysis_->load(in);
     in_cell_.load(in);
     layers_.load(in);
+    block_velocity_.load(in);
   }
 
   void finish(io::OutputDir& out, nlohmann::json& results) override {
@@ -194,6 +200,11 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     results["cell_faces"] = {{"x", grid.face_coordinates(0)}, {"y", grid.face_coordinates(1)},
                              {"z", grid.face_coordinates(2)}};
     results["subcells"] = coupling_->transfer_grid().subcells_per_axis();
+    results["porosity_mapping"] = coupling_->mapping() == coupling::PorosityMapping::smoothed ? "smoothed" : "transfer_grid";
+    results["total_solid_volume_mapped"] = coupling_->total_solid_volume();
+    double spheres = 0.0;
+    for (std::size_t i = 0; i < dem_->particles().owned(); ++i) spheres += std::pow(dem_->particles().radius[i], 3);
+    results["total_solid_volume_spheres"] = 4.0 / 3.0 * std::numbers::pi * spheres;
     results["solid_particles"] = dem_->particles().owned();
     results["coupling_mode"] = coupling::to_string(settings_.mode);
     results["drag_law"] = coupling_->drag().name();
@@ -206,7 +217,10 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
       in_cell_.finish(*this, results);
       io::write_csv(out.file("profiles/cell_faces.csv"), {"z_face"}, {grid.face_coordinates(axis_)});
     }
-    if (kind_ == "porous_block_settling") layers_.finish(out, results, down_);
+    if (kind_ == "porous_block_settling") {
+      layers_.finish(out, results, down_);
+      block_velocity_.finish(results);
+    }
   }
 
  private:
@@ -286,6 +300,7 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
   std::unique_ptr<CoupledAnalysis> analysis_;
   SphereInOneCellRecord in_cell_;
   LayerFractionRecord layers_;
+  BlockVelocityRecord block_velocity_;
   StopTimes stops_;
   std::vector<double> by_id_eps_;
   std::vector<Vec3> by_id_drag_;

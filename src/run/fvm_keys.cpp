@@ -31,6 +31,16 @@ void declare_fvm_keys(Schema& schema) {
       .one_of(fvm::linear_solver_names());
   schema.real("fvm.momentum_tolerance", 1e-10, "normalised residual of the momentum predictor").positive();
   schema.integer("fvm.subcells", 40, "transfer-grid sub-cells per cell and axis for the fluid fraction").range(1, 1024);
+  schema.string("fvm.porosity.mapping", "transfer_grid",
+                "fluid fraction of the cells with solids: transfer_grid (the paper's sub-cells) or smoothed (each "
+                "sphere's volume spread by a hat kernel; the same weights give the drag's eps and the source)")
+      .one_of({"transfer_grid", "smoothed"});
+  schema.real("fvm.porosity.smoothing_length", 0.0,
+              "half-width of the smoothed mapping's hat kernel per axis, m (support twice this); 0: one cell, h_a")
+      .non_negative();
+  schema.vec3("fvm.grid_hi", Vec3{}, "upper corner of the FVM grid, m, if below the domain's (e.g. an open top at "
+                                     "the free surface of a taller container); the faces keep the domain's kinds")
+      .optional();
   schema.string("fvm.velocity_sampling", "cell",
                 "fluid velocity at a particle: cell (of the cell containing it, as the paper) or trilinear")
       .one_of({"cell", "trilinear"});

@@ -19,7 +19,36 @@ fvm::Grid fvm_grid_from_config(const Config& config, const Domain& domain) {
     cells[a] = static_cast<int>(values[a]);
   }
   if (domain.dimension == 2 && cells[2] != 1) config.fail("fvm.cells", "nz = 1 for a 2D case");
-  return fvm::grid_from_domain(domain, cells);
+  fvm::Grid grid = fvm::grid_from_domain(domain, cells);
+  if (!config.has("fvm.grid_hi")) return grid;
+  // A grid below the domain's upper corner: same lower corner and face kinds.
+  const Vec3 hi = config.vec3("fvm.grid_hi");
+  for (int a = 0; a < 3; ++a) {
+    if (!(hi[a] > grid.lo()[a]) || hi[a] > grid.hi()[a] * (1.0 + 1e-12))
+      config.fail("fvm.grid_hi", fmt::format("a corner above the domain's lower corner and at most its upper corner "
+                                             "[{}, {}, {}] m", grid.hi().x, grid.hi().y, grid.hi().z));
+    if (grid.periodic(a) && std::abs(hi[a] - grid.hi()[a]) > 1e-12 * std::abs(grid.hi()[a]))
+      config.fail("fvm.grid_hi", fmt::format("the domain's upper bound {} m along periodic axis {}", grid.hi()[a],
+                                             "xyz"[a]));
+  }
+  std::array<fvm::BoundaryFace, 6> faces;
+  for (int f = 0; f < 6; ++f) faces[f] = grid.face(f / 2, f % 2);
+  return fvm::Grid(grid.lo(), hi, cells, faces);
+}
+
+coupling::PorosityMappingSettings fvm_porosity_mapping_from_config(const Config& config, const fvm::Grid& grid) {
+  coupling::PorosityMappingSettings s;
+  s.mapping = config.string("fvm.porosity.mapping") == "smoothed" ? coupling::PorosityMapping::smoothed
+                                                                   : coupling::PorosityMapping::transfer_grid;
+  s.subcells_per_axis = static_cast<int>(config.integer("fvm.subcells"));
+  const double L = config.real("fvm.porosity.smoothing_length");
+  for (int a = 0; a < 3; ++a) {
+    s.half_width[a] = L > 0.0 ? L : grid.h(a);
+    if (s.mapping == coupling::PorosityMapping::smoothed && s.half_width[a] > grid.hi()[a] - grid.lo()[a])
+      config.fail("fvm.porosity.smoothing_length",
+                  fmt::format("at most the grid length {} m along axis {}", grid.hi()[a] - grid.lo()[a], "xyz"[a]));
+  }
+  return s;
 }
 
 fvm::FvmSettings fvm_settings_from_config(const Config& config) {

@@ -1,5 +1,5 @@
 // Building the FVM fluid from a case: grid (fvm.cells on the shared
-// container), solver settings (fluid.* physics, fvm.* method keys), initial
+// container, up to fvm.grid_hi if set), solver settings (fluid.* physics, fvm.* method keys), initial
 // fields and the optional fixed porous zone. Shared by the fluid-only
 // simulation and, later, the coupled DEM-FVM one.
 #pragma once
@@ -9,6 +9,7 @@
 #include "config.hpp"
 #include "domain.hpp"
 #include "drag_law.hpp"
+#include "fvm_solid_coupling.hpp"
 #include "fvm_solver.hpp"
 
 namespace laden::run {
@@ -16,6 +17,8 @@ namespace laden::run {
 fvm::Grid fvm_grid_from_config(const Config& config, const Domain& domain);
 fvm::FvmSettings fvm_settings_from_config(const Config& config);
 fvm::VelocitySampling fvm_velocity_sampling(const Config& config);
+// fvm.porosity.* and fvm.subcells: how the solids' volume maps to eps (the kernel half-width defaults to h_a).
+coupling::PorosityMappingSettings fvm_porosity_mapping_from_config(const Config& config, const fvm::Grid& grid);
 // fvm.initial_velocity and the hydrostatic pressure, on a fresh solver.
 void apply_fvm_initial_conditions(const Config& config, fvm::FvmSolver& solver);
 
