@@ -32,7 +32,8 @@ void SphSolidCoupling::sample(const sph::FluidParticles& fluid, const dem::Parti
                               const Vec3& gravity) {
   refresh(fluid, solids);
   if (eps_.size() != fluid.owned()) update_fluid_fraction(fluid, solids);
-  sample_fluid_at_solids(kernel_, domain_, fluid, eps_, solid_position_, pairs_, samples_);
+  sample_fluid_at_solids(kernel_, domain_, fluid, eps_, solid_position_, pairs_, samples_, &pair_weight_);
+  sampled_builds_ = pairs_.builds();
   at_solid_.resize(samples_.size());
   for (std::size_t i = 0; i < samples_.size(); ++i)
     at_solid_[i] = FluidAtSolid{samples_[i].weight > 0.0, samples_[i].fluid_fraction, samples_[i].fluid_velocity};
@@ -43,7 +44,11 @@ void SphSolidCoupling::sample(const sph::FluidParticles& fluid, const dem::Parti
 }
 
 void SphSolidCoupling::distribute(const sph::FluidParticles& fluid) {
-  distribute_to_fluid(kernel_, domain_, fluid, solid_position_, samples_, interaction_force_, pairs_, fluid_force_);
+  // The weights of the last sample hold while the pair list is the same one.
+  if (sampled_builds_ == pairs_.builds() && pair_weight_.size() == pairs_.pair_count())
+    distribute_to_fluid(fluid.owned(), pair_weight_, samples_, interaction_force_, pairs_, fluid_force_);
+  else
+    distribute_to_fluid(kernel_, domain_, fluid, solid_position_, samples_, interaction_force_, pairs_, fluid_force_);
 }
 
 void SphSolidCoupling::restore(std::vector<double> eps, const std::vector<Vec3>& fluid_reference,

@@ -32,6 +32,8 @@ class SphSolidCoupling {
   void update_fluid_fraction(const sph::FluidParticles& fluid, const dem::ParticleStore& solids);
   // gravity: acting on the fluid now (the buoyancy term of F_int).
   void sample(const sph::FluidParticles& fluid, const dem::ParticleStore& solids, const Vec3& gravity);
+  // With the weights V_a W_ai of the last sample(): call it before the fluid
+  // or the solids move.
   void distribute(const sph::FluidParticles& fluid);
 
   // Per fluid particle.
@@ -66,6 +68,8 @@ class SphSolidCoupling {
   std::vector<SolidInteraction> interactions_;
   std::vector<Vec3> interaction_force_;
   std::vector<Vec3> fluid_force_;
+  std::vector<double> pair_weight_;  // V_a W_ai of the last sample, solid-major
+  std::size_t sampled_builds_ = 0;
 };
 
 }  // namespace laden::coupling

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph_kernel_batch.hpp"
+
 namespace laden::coupling {
 
 SphFluidFraction::SphFluidFraction(const sph::Kernel& kernel, const Domain& domain, WallCorrection correction,
@@ -32,16 +34,24 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
   eps.resize(fluid.size());
   std::visit(
       [&](const auto& k) {
-        const double support2 = k.support() * k.support();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::ptrdiff_t a = 0; a < n; ++a) {
-          double solid = 0.0;  // sum_i V_i W_ai
-          for (std::uint32_t i : pairs.solids_of(a)) {
-            const double r2 = norm2(domain_.minimum_image(fluid[a] - solids[i]));
-            if (r2 < support2) solid += solid_volume[i] * k.value(std::sqrt(r2));
+#pragma omp parallel
+        {
+          KernelBatch batch;
+#pragma omp for schedule(dynamic, 256)
+          for (std::ptrdiff_t a = 0; a < n; ++a) {
+            const auto partners = pairs.solids_of(a);
+            const std::size_t m = partners.size();
+            double solid = 0.0;  // sum_i V_i W_ai
+            if (m > 0) {
+              batch.reserve(m);
+              for (std::size_t j = 0; j < m; ++j)
+                batch.r2[j] = norm2(domain_.minimum_image(fluid[a] - solids[partners[j]]));
+              kernel_values(k, batch.r2.data(), batch.w.data(), m);  // 0 beyond the support
+              for (std::size_t j = 0; j < m; ++j) solid += solid_volume[partners[j]] * batch.w[j];
+            }
+            if (solid > 0.0) solid /= wall_factor(fluid[a]);  // eq:fluid-fraction-boundary
+            eps[a] = std::max(min_fraction_, 1.0 - solid);
           }
-          if (solid > 0.0) solid /= wall_factor(fluid[a]);  // eq:fluid-fraction-boundary
-          eps[a] = std::max(min_fraction_, 1.0 - solid);
         }
       },
       kernel_);

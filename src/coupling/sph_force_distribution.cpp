@@ -22,12 +22,32 @@ void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const 
             if (!(samples[i].weight > 0.0)) continue;
             const double r2 = norm2(domain.minimum_image(fluid.position[a] - solids[i]));
             if (r2 >= support2) continue;
-            f -= (volume * k.value(std::sqrt(r2)) / samples[i].weight) * interaction[i];
+            f -= (volume * k.packed_value(std::sqrt(r2)) / samples[i].weight) * interaction[i];  // as the sampling
           }
           force[a] = f;
         }
       },
       kernel);
+}
+
+void distribute_to_fluid(std::size_t fluid_count, std::span<const double> pair_weights,
+                         std::span<const SolidSample> samples, std::span<const Vec3> interaction,
+                         const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
+  const auto n = static_cast<std::ptrdiff_t>(fluid_count);
+  force.assign(fluid_count, Vec3{});
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t a = 0; a < n; ++a) {
+    const auto partners = pairs.solids_of(a);
+    const auto slots = pairs.solid_major_index_of(a);
+    Vec3 f;
+    for (std::size_t j = 0; j < partners.size(); ++j) {
+      const std::uint32_t i = partners[j];
+      const double w = pair_weights[slots[j]];
+      if (!(samples[i].weight > 0.0) || w == 0.0) continue;
+      f -= (w / samples[i].weight) * interaction[i];
+    }
+    force[a] = f;
+  }
 }
 
 }  // namespace laden::coupling

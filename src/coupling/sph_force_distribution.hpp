@@ -18,4 +18,10 @@ void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const 
                          std::span<const Vec3> solids, std::span<const SolidSample> samples,
                          std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force);
 
+// The same with the weights V_a W_ai the sampling stored (solid-major, fluid
+// and solids where they were sampled): no kernel evaluated again, same result.
+void distribute_to_fluid(std::size_t fluid_count, std::span<const double> pair_weights,
+                         std::span<const SolidSample> samples, std::span<const Vec3> interaction,
+                         const FluidSolidPairs& pairs, std::vector<Vec3>& force);
+
 }  // namespace laden::coupling

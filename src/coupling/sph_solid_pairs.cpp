@@ -35,6 +35,7 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
   fluid_partner_.clear();
   solid_start_.assign(ns + 1, 0);
   solid_partner_.clear();
+  solid_major_index_.clear();
   if (ns == 0 || nf == 0) return;
 
   const double reach = support_ + skin_;
@@ -67,10 +68,14 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
   for (std::uint32_t i : fluid_partner_) ++solid_start_[i + 1];
   for (std::size_t i = 0; i < ns; ++i) solid_start_[i + 1] += solid_start_[i];
   solid_partner_.resize(fluid_partner_.size());
+  solid_major_index_.resize(fluid_partner_.size());
   std::vector<std::uint32_t> fill(solid_start_.begin(), solid_start_.end() - 1);
   for (std::size_t a = 0; a < nf; ++a)
-    for (std::uint32_t k = fluid_start_[a]; k < fluid_start_[a + 1]; ++k)
-      solid_partner_[fill[fluid_partner_[k]]++] = static_cast<std::uint32_t>(a);
+    for (std::uint32_t k = fluid_start_[a]; k < fluid_start_[a + 1]; ++k) {
+      const std::uint32_t slot = fill[fluid_partner_[k]]++;
+      solid_partner_[slot] = static_cast<std::uint32_t>(a);
+      solid_major_index_[k] = slot;
+    }
 }
 
 }  // namespace laden::coupling

@@ -27,6 +27,10 @@ class FluidSolidPairs {
   std::span<const std::uint32_t> fluids_of(std::size_t i) const {
     return {solid_partner_.data() + solid_start_[i], solid_partner_.data() + solid_start_[i + 1]};
   }
+  // Where the fluid-major pair k (fluid_start(a) + j) sits in the solid-major order.
+  std::span<const std::uint32_t> solid_major_index_of(std::size_t a) const {
+    return {solid_major_index_.data() + fluid_start_[a], solid_major_index_.data() + fluid_start_[a + 1]};
+  }
   std::size_t pair_count() const { return fluid_partner_.size(); }
   std::size_t builds() const { return builds_; }
   const std::vector<Vec3>& fluid_reference() const { return fluid_reference_; }
@@ -40,6 +44,7 @@ class FluidSolidPairs {
   std::vector<Vec3> fluid_reference_, solid_reference_;
   std::vector<std::uint32_t> fluid_start_{0}, fluid_partner_;
   std::vector<std::uint32_t> solid_start_{0}, solid_partner_;
+  std::vector<std::uint32_t> solid_major_index_;
   std::size_t builds_ = 0;
 };
 

@@ -2,35 +2,50 @@
 
 #include <cmath>
 
+#include "sph_kernel_batch.hpp"
+
 namespace laden::coupling {
 
 void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
                             std::span<const double> eps, std::span<const Vec3> solids, const FluidSolidPairs& pairs,
-                            std::vector<SolidSample>& samples) {
+                            std::vector<SolidSample>& samples, std::vector<double>* pair_weights) {
   const auto n = static_cast<std::ptrdiff_t>(solids.size());
   samples.resize(solids.size());
+  if (pair_weights) pair_weights->assign(pairs.pair_count(), 0.0);
+  double* stored = pair_weights ? pair_weights->data() : nullptr;
   std::visit(
       [&](const auto& k) {
-        const double support2 = k.support() * k.support();
-#pragma omp parallel for schedule(dynamic, 16)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-          double weight = 0.0, fraction = 0.0;
-          Vec3 velocity;
-          for (std::uint32_t a : pairs.fluids_of(i)) {
-            const double r2 = norm2(domain.minimum_image(fluid.position[a] - solids[i]));
-            if (r2 >= support2) continue;
-            const double w = fluid.mass[a] / fluid.density[a] * k.value(std::sqrt(r2));
-            weight += w;
-            fraction += w * eps[a];
-            velocity += w * fluid.velocity[a];
+#pragma omp parallel
+        {
+          KernelBatch batch;
+#pragma omp for schedule(dynamic, 16)
+          for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const auto partners = pairs.fluids_of(i);
+            const std::size_t first = partners.data() - pairs.fluids_of(0).data();
+            const std::size_t m = partners.size();
+            batch.reserve(m);
+            for (std::size_t j = 0; j < m; ++j)
+              batch.r2[j] = norm2(domain.minimum_image(fluid.position[partners[j]] - solids[i]));
+            kernel_values(k, batch.r2.data(), batch.w.data(), m);  // 0 beyond the support
+            double weight = 0.0, fraction = 0.0;
+            Vec3 velocity;
+            for (std::size_t j = 0; j < m; ++j) {
+              if (batch.w[j] == 0.0) continue;
+              const std::uint32_t a = partners[j];
+              const double w = fluid.mass[a] / fluid.density[a] * batch.w[j];
+              if (stored) stored[first + j] = w;
+              weight += w;
+              fraction += w * eps[a];
+              velocity += w * fluid.velocity[a];
+            }
+            SolidSample s;
+            s.weight = weight;
+            if (weight > 0.0) {
+              s.fluid_fraction = fraction / weight;
+              s.fluid_velocity = velocity / weight;
+            }
+            samples[i] = s;
           }
-          SolidSample s;
-          s.weight = weight;
-          if (weight > 0.0) {
-            s.fluid_fraction = fraction / weight;
-            s.fluid_velocity = velocity / weight;
-          }
-          samples[i] = s;
         }
       },
       kernel);

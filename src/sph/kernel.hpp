@@ -38,6 +38,14 @@ struct CubicSpline {
     if (q < 2.0) { const double s = 2.0 - q; return -c * 0.75 * s * s / q; }
     return 0.0;
   }
+  // W for a pack of distances (r * (1/h): may differ from value() by one rounding).
+  template <class T>
+  T packed_value(T r) const {
+    const T q = r * (1.0 / h);
+    const T s = pack_max(2.0 - q, 0.0);  // 0 beyond the support
+    const T inner = alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    return pack_select(q < 1.0, inner, (0.25 * alpha) * s * s * s);
+  }
   template <class T>
   T gradient_over_r(T r, T inverse_r) const {
     const double inverse_h = 1.0 / h;
@@ -75,6 +83,13 @@ struct QuinticSpline {
     return k * g / q;
   }
   template <class T>
+  T packed_value(T r) const {
+    const T q = r * (1.0 / h);
+    const T a = pack_max(3.0 - q, 0.0), b = pack_max(2.0 - q, 0.0), c = pack_max(1.0 - q, 0.0);
+    const T a2 = a * a, b2 = b * b, c2 = c * c;
+    return alpha * (a2 * a2 * a - 6.0 * (b2 * b2 * b) + 15.0 * (c2 * c2 * c));
+  }
+  template <class T>
   T gradient_over_r(T r, T inverse_r) const {
     const double inverse_h = 1.0 / h;
     const double k = -5.0 * alpha * inverse_h * inverse_h;
@@ -103,6 +118,13 @@ struct WendlandC2 {
     if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
     return -5.0 * alpha / (h * h) * s * s * s;
+  }
+  template <class T>
+  T packed_value(T r) const {
+    const T q = r * (1.0 / h);
+    const T s = pack_max(1.0 - 0.5 * q, 0.0);  // 0 beyond the support
+    const T s2 = s * s;
+    return alpha * (s2 * s2) * (2.0 * q + 1.0);
   }
   template <class T>
   T gradient_over_r(T r, T /*inverse_r*/) const {

@@ -205,6 +205,26 @@ TEST(SphForceDistribution, ReactionBalancesTheInteractionForcesExactly) {
   EXPECT_NEAR(total.z, expected.z, 1e-13);
 }
 
+TEST(SphForceDistribution, StoredSamplingWeightsGiveTheSameForcesAsTheKernel) {
+  SmallSystem s;
+  std::vector<double> eps(s.fluid.size(), 0.9);
+  std::vector<SolidSample> samples;
+  std::vector<double> weights;
+  sample_fluid_at_solids(s.kernel, s.domain, s.fluid, eps, s.solids, s.pairs, samples, &weights);
+  ASSERT_EQ(weights.size(), s.pairs.pair_count());
+  const std::vector<Vec3> interaction{{0.1, -0.2, 0.3}, {-1e-3, 2e-3, 5e-4}, {0.0, 0.0, -0.7}};
+  std::vector<Vec3> by_kernel, by_weights;
+  distribute_to_fluid(s.kernel, s.domain, s.fluid, s.solids, samples, interaction, s.pairs, by_kernel);
+  distribute_to_fluid(s.fluid.owned(), weights, samples, interaction, s.pairs, by_weights);
+  ASSERT_EQ(by_kernel.size(), by_weights.size());
+  std::size_t nonzero = 0;
+  for (std::size_t a = 0; a < by_kernel.size(); ++a) {
+    EXPECT_EQ(by_kernel[a], by_weights[a]) << "fluid particle " << a;
+    nonzero += norm(by_kernel[a]) > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(nonzero, 100u);
+}
+
 TEST(CouplingInteractionForce, AtRestOnlyBuoyancyRemainsAndDragIsDividedByEps) {
   const DiFeliceDrag drag;
   InteractionPhysics physics{1000.0, 1e-3, Vec3{0, 0, -9.81}};

@@ -71,3 +71,23 @@ TEST(Kernels, UnknownNameListsTheValidOnes) {
     for (const auto& name : kernel_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
   }
 }
+
+TEST(Kernels, PackedValueMatchesTheScalarValue) {
+  const double h = 0.008;
+  for (const auto& name : kernel_names())
+    for (int dimension : {2, 3}) {
+      const Kernel kernel = make_kernel(name, h, dimension);
+      std::visit(
+          [&](const auto& k) {
+            for (double r = 0.0; r < k.support() + 2e-3; r += 1.7e-4) {
+              const double pair[2] = {r, 0.5 * r};
+              double packed[2];
+              k.packed_value(DoublePack::load(pair)).store(packed);
+              for (int j = 0; j < DoublePack::width; ++j)
+                EXPECT_NEAR(packed[j], k.value(pair[j]), 1e-12 * k.value(0.0)) << name << " r = " << pair[j];
+              EXPECT_NEAR(k.packed_value(r), k.value(r), 1e-12 * k.value(0.0)) << name << " r = " << r;
+            }
+          },
+          kernel);
+    }
+}
