@@ -4,11 +4,25 @@
 
 namespace laden::coupling {
 
+namespace {
+
+// F_int,i / S_i for every solid (0 for a solid without fluid in reach): one
+// division per solid instead of one per pair.
+std::vector<Vec3> force_per_weight(std::span<const SolidSample> samples, std::span<const Vec3> interaction) {
+  std::vector<Vec3> scale(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (samples[i].weight > 0.0) scale[i] = interaction[i] / samples[i].weight;
+  return scale;
+}
+
+}  // namespace
+
 void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
                          std::span<const Vec3> solids, std::span<const SolidSample> samples,
                          std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
   const auto n = static_cast<std::ptrdiff_t>(fluid.owned());
   force.assign(fluid.owned(), Vec3{});
+  const std::vector<Vec3> scale = force_per_weight(samples, interaction);
   std::visit(
       [&](const auto& k) {
         const double support2 = k.support() * k.support();
@@ -22,7 +36,7 @@ void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const 
             if (!(samples[i].weight > 0.0)) continue;
             const double r2 = norm2(domain.minimum_image(fluid.position[a] - solids[i]));
             if (r2 >= support2) continue;
-            f -= (volume * k.packed_value(std::sqrt(r2)) / samples[i].weight) * interaction[i];  // as the sampling
+            f -= (volume * k.packed_value(std::sqrt(r2))) * scale[i];  // W as the sampling evaluates it
           }
           force[a] = f;
         }
@@ -35,16 +49,16 @@ void distribute_to_fluid(std::size_t fluid_count, std::span<const double> pair_w
                          const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
   const auto n = static_cast<std::ptrdiff_t>(fluid_count);
   force.assign(fluid_count, Vec3{});
+  const std::vector<Vec3> scale = force_per_weight(samples, interaction);
+  const double* weight = pair_weights.data();
+  const Vec3* per_weight = scale.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t a = 0; a < n; ++a) {
     const auto partners = pairs.solids_of(a);
     const auto slots = pairs.solid_major_index_of(a);
     Vec3 f;
     for (std::size_t j = 0; j < partners.size(); ++j) {
-      const std::uint32_t i = partners[j];
-      const double w = pair_weights[slots[j]];
-      if (!(samples[i].weight > 0.0) || w == 0.0) continue;
-      f -= (w / samples[i].weight) * interaction[i];
+      f -= weight[slots[j]] * per_weight[partners[j]];  // 0 outside the support
     }
     force[a] = f;
   }

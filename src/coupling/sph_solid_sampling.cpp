@@ -13,6 +13,11 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
   samples.resize(solids.size());
   if (pair_weights) pair_weights->assign(pairs.pair_count(), 0.0);
   double* stored = pair_weights ? pair_weights->data() : nullptr;
+  // V_a = m_a / rho_bar_a once per fluid particle, not once per pair.
+  std::vector<double> volume(fluid.owned());
+  const auto nf = static_cast<std::ptrdiff_t>(fluid.owned());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t a = 0; a < nf; ++a) volume[a] = fluid.mass[a] / fluid.density[a];
   std::visit(
       [&](const auto& k) {
 #pragma omp parallel
@@ -32,7 +37,7 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
             for (std::size_t j = 0; j < m; ++j) {
               if (batch.w[j] == 0.0) continue;
               const std::uint32_t a = partners[j];
-              const double w = fluid.mass[a] / fluid.density[a] * batch.w[j];
+              const double w = volume[a] * batch.w[j];
               if (stored) stored[first + j] = w;
               weight += w;
               fraction += w * eps[a];
