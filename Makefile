@@ -12,7 +12,7 @@ DEPS = cmake g++ make libtomlplusplus-dev libcli11-dev libfmt-dev libeigen3-dev 
 # Peer programs the benchmarks run side by side.
 BENCH_DEPS = lammps liggghts openfoam openmpi-bin
 
-.PHONY: deps bench-deps build test demo paper paper-quick bench clean
+.PHONY: deps bench-deps build test demo paper paper-quick paper-check bench clean
 
 deps:
 	@missing=$$(for p in $(DEPS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
@@ -36,16 +36,24 @@ build: deps
 # sleep instead of spinning, so an oversubscribed core is not wasted.
 test: build
 	cd $(BUILD) && OMP_WAIT_POLICY=passive ctest --output-on-failure -j $(JOBS)
+	$(MAKE) --no-print-directory paper-check
 
 demo: build
 	$(LADEN) run cases/demo/settling_bed.toml --out out/demo
 	$(PYTHON) tools/plot_series.py out/demo
 
 paper: build
-	$(LADEN) paper --out report
+	OMP_WAIT_POLICY=passive $(LADEN) paper --out report
 
 paper-quick: build
-	$(LADEN) paper --quick --out report-quick
+	OMP_WAIT_POLICY=passive $(LADEN) paper --quick --out out/paper-quick
+
+# The quick tier's numbers against the tolerances of the checks file (CI). A
+# run that fails leaves its rows "not run": the checks decide, so a known
+# defect listed as unchecked does not stop CI, a checked row it breaks does.
+paper-check: build
+	OMP_WAIT_POLICY=passive $(LADEN) paper --quick --out out/paper-quick || echo "paper-check: some runs failed (see above)"
+	$(PYTHON) tools/paper_check.py out/paper-quick cases/campaigns/paper_quick_checks.toml
 
 bench: build bench-deps
 	bash bench/run_all.sh $(BUILD)

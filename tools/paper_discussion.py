@@ -59,11 +59,14 @@ def paragraphs(table, quick):
         one, two = r[f"terminal_velocity_d{d}_oneway"], r[f"terminal_velocity_d{d}_twoway"]
         s = f"d = {d} mm: SPH eps {num(eps_s)} (paper {r[f'eps_d{d}']['paper']})"
         if is_number(eps_f) and is_number(in_cell):
-            s += (f", FVM eps {num(eps_f)} along the path and {num(in_cell)} while inside one cell"
-                  + (" (higher when the sphere straddles a face, the paper's explanation of the waving FVM curve)"
-                     if eps_f > in_cell else ""))
-        s += (f"; one-way SPH {verdict(relative_difference(one, 'sph'))} with the analytic velocity, "
-              f"one-way FVM {verdict(relative_difference(one, 'fvm'))} with its own")
+            s += (f", FVM eps {eps_f:.4f} along the path and {in_cell:.4f} while inside one cell"
+                  + (" (higher while the sphere straddles a face: the paper's explanation of the waving FVM curve)"
+                     if eps_f > in_cell + 1e-3 else ""))
+        rel = relative_difference(one, "sph")
+        s += (f"; one-way SPH {verdict(rel)} with the analytic velocity"
+              + (" (the SPH fluid at rest is not quiet enough at this resolution: its velocity noise moves a slow "
+                 "sphere, docs/coupling.md)" if rel is not None and abs(rel) > 0.05 else "")
+              + f", one-way FVM {verdict(relative_difference(one, 'fvm'))} with its own")
         if all(is_number(x) for x in (one["sph"], two["sph"], one["fvm"], two["fvm"])):
             ds, df = two["sph"] / one["sph"] - 1, two["fvm"] / one["fvm"] - 1
             s += f"; two-way against one-way: SPH {pct(ds)}, FVM {pct(df)}"
@@ -81,8 +84,11 @@ def paragraphs(table, quick):
             f"({verdict(relative_difference(f, 'fvm'), 0.03)}); the analytic velocity at eps = 0.779 is "
             f"{num(f['analytic'])} m/s (paper 0.856). Against the analytic velocity at each method's own layer "
             f"fractions: SPH {verdict(relative_difference(own, 'sph'))}, FVM {verdict(relative_difference(own, 'fvm'))}"
-            ". As in the paper, the difference between the methods is that of their layer fluid fractions (figure "
-            "'Fluid fraction per layer'), through the eps^-3.7 dependence of the drag.")
+            ".")
+    if is_number(f["sph"]) and is_number(f["fvm"]):
+        text += (f" The FVM flows {pct(f['fvm'] / f['sph'] - 1)} faster than the SPH (paper: +6.4%); as in the "
+                 "paper, what separates the methods is their layer fluid fractions (figure 'Fluid fraction per "
+                 "layer'), through the eps^-3.7 dependence of the drag.")
     out.append(text)
 
     # Porous block settling.
@@ -101,7 +107,11 @@ def paragraphs(table, quick):
              f"analytic velocity at the method's layer eps (paper: about 2% for the SPH). Pressure difference "
              f"between levels 1 and 2: SPH {verdict(relative_difference(dp, 'sph'), 0.05)}, FVM "
              f"{verdict(relative_difference(dp, 'fvm'), 0.05)} (paper: SPH within 5%, FVM on the line); its "
-             f"relative standard deviation is {num(fl['sph'], 2)} (SPH) and {num(fl['fvm'], 2)} (FVM).")
+             f"relative standard deviation is {num(fl['sph'], 2)} (SPH) and {num(fl['fvm'], 2)} (FVM)")
+    if is_number(fl["fvm"]) and fl["fvm"] > 0.05:
+        text += (", where the paper sees no FVM fluctuation: laden's FVM level pressures spike as spheres cross "
+                 "cell faces (figure 'Pressures at levels 1 and 2'), while their mean stays on the analytic value")
+    text += "."
     out.append(text)
     outer, middle = r["fvm_layer_eps_outer"]["fvm"], r["fvm_layer_eps_middle"]["fvm"]
     if isinstance(outer, tuple) and isinstance(middle, tuple):

@@ -35,15 +35,18 @@ class Runs:
         self._summaries = {}
 
     def summary(self, name):
+        """The run's summary.json when it completed, else None."""
         if name not in self._summaries:
             path = self.root / name / "summary.json"
-            data = None
-            if path.exists():
-                data = json.loads(path.read_text())
-                if data.get("status") != "completed":
-                    data = None
+            data = json.loads(path.read_text()) if path.exists() else None
             self._summaries[name] = data
-        return self._summaries[name]
+        data = self._summaries[name]
+        return data if data and data.get("status") == "completed" else None
+
+    def absent(self, name):
+        """Why a run has no results: "not run", or "failed" when it stopped."""
+        self.summary(name)
+        return Missing("failed") if self._summaries.get(name) else NOT_RUN
 
     def has(self, name):
         return self.summary(name) is not None
@@ -51,7 +54,7 @@ class Runs:
     def result(self, name, key):
         s = self.summary(name)
         if s is None:
-            return NOT_RUN
+            return self.absent(name)
         value = s.get("results", {}).get(key)
         if value is None:
             return Missing("n/a (no key)")
@@ -60,7 +63,7 @@ class Runs:
     def parameter(self, name, key):
         s = self.summary(name)
         if s is None:
-            return NOT_RUN
+            return self.absent(name)
         value = s.get("parameters", {}).get(key)
         return Missing("n/a (no key)") if value is None else value
 

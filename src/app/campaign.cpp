@@ -40,6 +40,14 @@ bool completed(const fs::path& out) {
   return summary.find("\"status\": \"completed\"") != std::string::npos;
 }
 
+// A run written before the program was last built may hold results the
+// program no longer computes: it is not reused.
+bool newer_than(const fs::path& file, const fs::path& program) {
+  std::error_code a, b;
+  const auto t_file = fs::last_write_time(file, a), t_program = fs::last_write_time(program, b);
+  return !a && !b && t_file > t_program;
+}
+
 struct Timing {
   double cpu_seconds = -1.0;  // user + system of the run's process; < 0: unknown
   double wall_seconds = -1.0;
@@ -187,7 +195,9 @@ int run_campaign(const Campaign& campaign, const CampaignOptions& options, const
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       Job& job = jobs[i];
       const fs::path timing_file = runs_dir / (job.run->name + ".timing.json");
-      const bool reuse = !options.force && completed(job.out) && read_file(job.out / "case.resolved.toml") == job.resolved;
+      const bool reuse = !options.force && completed(job.out) &&
+                         read_file(job.out / "case.resolved.toml") == job.resolved &&
+                         newer_than(job.out / "summary.json", options.laden_binary);
       const auto t0 = std::chrono::steady_clock::now();
       int rc = 0;
       if (reuse) {

@@ -37,7 +37,9 @@ struct CampaignOptions {
 void declare_campaign_keys(Schema& schema);
 Campaign load_campaign(const std::filesystem::path& file);
 
-// Runs the campaign and then the report script. Returns an exit code: ok when
+// Runs the campaign and then the report script. A run is reused when it
+// completed, its case.resolved.toml matches and it is newer than the program.
+// Returns an exit code: ok when
 // every run that could run completed and the report was written. Each run's
 // CPU and wall seconds go to <report>/runs/<name>.timing.json (kept when the
 // run is reused) and all of them to <report>/runs/timings.csv.
