@@ -59,7 +59,7 @@ TEST(FvmDemPorousBlockFlow, SteadyVelocityMatchesTheForceBalanceWithTheLayerFrac
   EXPECT_LT(r["max_continuity_residual"].get<double>(), 1e-8);
 }
 
-// Settling of the rigid block (7 x 7 x 21 cells), release at 1 s. Reduced for ctest: 1.4 s after release
+// Settling of the rigid block (7 x 7 x 18 cells up to the free surface at 0.2834 m), release at 1 s. Reduced for ctest: 1.4 s after release
 // (the window 1.0-1.4 s after release spans about one period of the eps variation, 0.4 s) and a 2 ms
 // coupling step; the full case is DISABLED_BlockSettlingFull. Tolerances as the SPH side's: 3% on the
 // settling velocity; 1% on the pressure difference (the paper: the FVM curve overlaps the analytic line).
@@ -71,9 +71,10 @@ TEST(FvmDemPorousBlockSettling, SettlingVelocityAndPressureDifference) {
   const double v = r["settling_velocity"], measured = r["analytic_settling_velocity_measured"];
   const double dp = r["pressure_difference_mean"], dp_analytic = r["pressure_difference_analytic"];
   std::printf("block settling: v %.5f m/s, analytic measured-eps %.5f, uniform %.5f; dp %.2f Pa vs %.2f Pa, "
-              "fluctuation %.2e; time to bottom %.3f s; max continuity %.2e\n",
+              "fluctuation %.2e; velocity oscillation %.3f; time to bottom %.3f s; max continuity %.2e\n",
               v, measured, r["analytic_settling_velocity_uniform"].get<double>(), dp, dp_analytic,
-              r["pressure_difference_fluctuation"].get<double>(), (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN),
+              r["pressure_difference_fluctuation"].get<double>(), r["velocity_oscillation"].get<double>(),
+              (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN),
               r["max_continuity_residual"].get<double>());
   for (const auto& range : r["layer_fluid_fraction_range"])
     std::printf("  layer eps %.4f - %.4f\n", range[0].get<double>(), range[1].get<double>());
