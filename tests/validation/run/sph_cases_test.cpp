@@ -3,10 +3,12 @@
 //   poiseuille        rel. L2 error < 3% at 1.2, 6, 30 ms; wall slip < 2% of the centre velocity
 //   cylinder_lattice  steady (mean velocity changes < 0.5% over the last 10%); within 5% of
 //                     Sangani & Acrivos; cubic and quintic spline via --set
-//   hydrostatic       pressure within 2% of rho g z deeper than 2h
+//   hydrostatic       pressure within 2% of rho g z deeper than 2h (the case runs with delta-SPH)
+//   poiseuille again with delta-SPH density diffusion switched on (issue 6)
 // plus bit-exact restart and the exit codes of bad input and unstable runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,8 +65,8 @@ std::string bytes(const fs::path& file) {
 
 }  // namespace
 
-TEST(SphPaperCases, PoiseuilleMatchesMorrisSeries) {
-  const CaseRun r = run_case("poiseuille", "poiseuille", {});
+static void expect_poiseuille_matches_morris(const std::string& out_name, const std::vector<std::string>& sets) {
+  const CaseRun r = run_case("poiseuille", out_name, sets);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto& results = r.summary["results"];
   ASSERT_EQ(results["profiles"].size(), 3u);
@@ -72,13 +74,20 @@ TEST(SphPaperCases, PoiseuilleMatchesMorrisSeries) {
     const double t = p["t"];
     EXPECT_LT(p["rel_l2_error"].get<double>(), 0.03) << "t = " << t;
     EXPECT_LT(p["wall_slip_ratio"].get<double>(), 0.02) << "t = " << t;
-    std::cout << "poiseuille t = " << t << " s: rel L2 error " << p["rel_l2_error"] << ", wall slip "
+    std::cout << out_name << " t = " << t << " s: rel L2 error " << p["rel_l2_error"] << ", wall slip "
               << p["wall_slip_ratio"] << "\n";
   }
   for (const char* f : {"profiles/u_t0.0012.csv", "profiles/u_t0.006.csv", "profiles/u_t0.03.csv"})
     EXPECT_EQ(first_line(r.out / f), "y,u,u_exact") << f;
   EXPECT_TRUE(fs::exists(r.out / "fluid.pvd"));
   EXPECT_TRUE(fs::exists(r.out / "series.csv"));
+}
+
+TEST(SphPaperCases, PoiseuilleMatchesMorrisSeries) { expect_poiseuille_matches_morris("poiseuille", {}); }
+
+// Issue 6: the delta-SPH option must leave the validation cases right.
+TEST(SphPaperCases, PoiseuilleMatchesMorrisSeriesWithDensityDiffusion) {
+  expect_poiseuille_matches_morris("poiseuille_diffusion", {"sph.density_diffusion=0.1"});
 }
 
 class CylinderLattice : public ::testing::TestWithParam<std::string> {};
@@ -148,4 +157,33 @@ TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
   const CaseRun r = run_case("poiseuille", "unstable", {"sph.sound_speed=0.01", "sph.dt.max=1e-5"});
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("fluid particle"), std::string::npos) << r.output;
+}
+
+// Open defect (the SPH wall model): water at rest in the single-particle
+// container (Wendland C2, delta-SPH 0.1, dx = 8 mm, h = 12 mm) does not stay
+// at rest once the settling damping stops at 0.3 s. Its kinetic energy grows
+// (about 7/s) from the side walls, most near the free surface; filling the
+// container to the lid moves it along the whole walls but does not remove it,
+// and without the tangential ghost pressure gradient the run fails.
+// Measured at t = 1.2 s: rms velocity 4.6 mm/s, max speed 27 mm/s. Threshold:
+// 1% of the 2 mm sphere's terminal velocity (0.07 m/s), what a one-way
+// settling test in this fluid needs.
+TEST(SphPaperCases, DISABLED_FluidAtRestInTheSingleParticleContainerStaysStill) {
+  const CaseRun r = run_case("single_particle", "single_particle_fluid_only",
+                             {"solids.spheres=[]", "sph.spacing=0.008", "sph.smoothing_length=0.012",
+                              "sph.density_diffusion=0.1", "case.end_time=1.2", "case.output_interval=0.0"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream series(r.out / "series.csv");
+  std::string line, last;
+  std::getline(series, line);
+  ASSERT_EQ(line.rfind("t,dt,kinetic_energy,", 0), 0u) << line;
+  while (std::getline(series, line))
+    if (!line.empty()) last = line;
+  std::stringstream row(last);
+  std::string t, dt, kinetic;
+  std::getline(row, t, ','), std::getline(row, dt, ','), std::getline(row, kinetic, ',');
+  const double mass = 1000.0 * 0.1001 * 0.1001 * 0.1159;  // rho0 times the case file's fill box
+  const double rms = std::sqrt(2.0 * std::stod(kinetic) / mass);
+  std::cout << "fluid at rest: rms velocity " << 1000 * rms << " mm/s at t = " << t << " s\n";
+  EXPECT_LT(rms, 0.01 * 0.07);
 }
