@@ -34,6 +34,20 @@ TEST(FvmDemSingleParticle, OneWayTerminalVelocityInsideOneCell) {
   EXPECT_EQ(r["cell_faces"]["z"].size(), 7u);
 }
 
+// The paper: "FVM two-way is faster than FVM one-way" (the sphere drags the fluid of its cell
+// along, so the relative velocity is smaller). d = 8 mm: measured 0.1806 against 0.1751 m/s (+3.2%).
+TEST(FvmDemSingleParticle, TwoWayIsFasterThanOneWay) {
+  const auto one = test::run_fvm_dem_case(test::paper_case("single_particle"),
+                                          {"coupling.mode=one-way", "solids.diameter=0.008"}, output("sp8_one_b"));
+  const auto two = test::run_fvm_dem_case(test::paper_case("single_particle"),
+                                          {"coupling.mode=two-way", "solids.diameter=0.008"}, output("sp8_two"));
+  ASSERT_EQ(one["exit_code"], 0);
+  ASSERT_EQ(two["exit_code"], 0);
+  const double v1 = one["results"]["terminal_velocity"], v2 = two["results"]["terminal_velocity"];
+  std::printf("d = 8 mm: one-way %.5f m/s, two-way %.5f m/s (%+.2f%%)\n", v1, v2, 100 * (v2 - v1) / v1);
+  EXPECT_GT(v2, v1);
+}
+
 }  // namespace
 }  // namespace laden
 
