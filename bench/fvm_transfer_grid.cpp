@@ -2,12 +2,15 @@
 // the paper's porous block: 21 x 21 x 10 = 4410 spheres of d = 4 mm, 5.33 mm
 // apart, on the 7 x 7 x 16 grid of the 0.11193 x 0.11193 x 0.256 m box, with
 // 40^3 sub-cells per cell (fvm.subcells). The block is moved a little each
-// repetition so the cost includes spheres crossing cell faces.
+// repetition so the cost includes spheres crossing cell faces. The smoothed
+// mapping (hat kernel of half-width one cell, fvm.porosity.mapping = "smoothed")
+// is timed on the same moves.
 #include <chrono>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
+#include "porosity_smoothed_kernel.hpp"
 #include "porosity_transfer_grid.hpp"
 
 int main() {
@@ -39,5 +42,20 @@ int main() {
               "(%.3g sphere updates/s), solid volume error %.2e (check %.3f)\n",
               base.size(), 1e3 * seconds / repeats, base.size() * repeats / seconds,
               marked * grid.subcell_volume() / exact - 1.0, sum_eps / repeats);
+
+  coupling::PorositySmoothedKernel kernel(Vec3{}, hi, {7, 7, 16}, {true, true, false},
+                                          Vec3{hi.x / 7, hi.y / 7, hi.z / 16});
+  double smoothed_eps = 0.0;
+  const auto kernel_start = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r) {
+    for (std::size_t p = 0; p < base.size(); ++p) moved[p] = base[p] + Vec3{0.0, 0.0, -1e-4 * r};
+    kernel.compute(moved, radii, eps);
+    smoothed_eps += eps[kernel.cell_id(3, 3, 7)];
+  }
+  const double kernel_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - kernel_start).count();
+  double solid = 0.0;
+  for (double e : eps) solid += 1.0 - e;
+  std::printf("smoothed kernel: %.3f ms per porosity update, solid volume error %.2e (check %.3f)\n",
+              1e3 * kernel_seconds / repeats, solid * kernel.cell_volume() / exact - 1.0, smoothed_eps / repeats);
   return 0;
 }
