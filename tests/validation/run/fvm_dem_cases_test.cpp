@@ -152,14 +152,22 @@ TEST(FvmDemStudy, DISABLED_SingleParticleSixRuns) {
 namespace laden {
 namespace {
 
-// Not in ctest: the full settling case (4.5 s, 1 ms coupling step).
+// Not in ctest: the full settling case (4.5 s, 1 ms coupling step), with both porosity mappings
+// (docs/fvm_coupling.md has the figures).
 TEST(FvmDemStudy, DISABLED_BlockSettlingFull) {
-  const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"), {}, output("block_settling_full"));
-  const auto& r = s["results"];
-  std::printf("full settling: v %.5f (analytic measured %.5f, uniform %.5f), dp %.2f vs %.2f, time to bottom %.3f\n",
-              r["settling_velocity"].get<double>(), r["analytic_settling_velocity_measured"].get<double>(),
-              r["analytic_settling_velocity_uniform"].get<double>(), r["pressure_difference_mean"].get<double>(),
-              r["pressure_difference_analytic"].get<double>(), (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN));
+  for (const char* mapping : {"transfer_grid", "smoothed"}) {
+    const auto s = test::run_fvm_dem_case(test::paper_case("porous_block_settling"),
+                                          {std::string("fvm.porosity.mapping=") + mapping},
+                                          output(std::string("block_settling_full_") + mapping));
+    const auto& r = s["results"];
+    std::printf("full settling, %s: v %.5f (analytic measured %.5f, uniform %.5f), oscillation %.4f, dp %.2f vs %.2f "
+                "(fluctuation %.2e), time to bottom %.3f\n",
+                mapping, r["settling_velocity"].get<double>(), r["analytic_settling_velocity_measured"].get<double>(),
+                r["analytic_settling_velocity_uniform"].get<double>(), r["velocity_oscillation"].get<double>(),
+                r["pressure_difference_mean"].get<double>(), r["pressure_difference_analytic"].get<double>(),
+                r["pressure_difference_fluctuation"].get<double>(),
+                (r["time_to_bottom"].is_number() ? r["time_to_bottom"].get<double>() : NAN));
+  }
 }
 
 }  // namespace
