@@ -131,10 +131,18 @@ def paragraphs(table, quick):
                    "summary has no <code>velocity_oscillation</code>).")
     fd = r["pressure_difference_fluctuation_delta"]
     if is_number(fd["sph"]):
-        out.append(f"delta-SPH in the settling case: the pressure-difference fluctuation is {num(fd['sph'], 2)} "
-                   f"({fd['note'] or 'no comparison'}; target 5x smaller), its mean "
-                   f"{verdict(relative_difference(r['pressure_difference_delta'], 'sph'))} with the analytic value "
-                   "(target 2%).")
+        without = r["pressure_difference_fluctuation"]["sph"]
+        text = (f"delta-SPH in the settling case: the pressure-difference fluctuation is {num(fd['sph'], 2)} ("
+                + (fd["note"] if fd["note"] else f"the run without it: {without}") + "; target 5x smaller), its mean "
+                f"{verdict(relative_difference(r['pressure_difference_delta'], 'sph'))} with the analytic value "
+                "(target 2%)")
+        inc, sv, ttb = (r[k] for k in ("bottom_pressure_increase_delta", "settling_velocity_delta",
+                                        "time_to_bottom_delta"))
+        text += (f". With it the block raises the bottom pressure by {num(inc['sph'])} Pa against "
+                 f"{num(inc['analytic'])} Pa expected (the paper, without: 82 against 115), settles "
+                 f"{verdict(relative_difference(sv, 'sph'))} with the analytic velocity at its layer eps and reaches "
+                 f"the floor after {num(ttb['sph'])} s (analytic {num(ttb['analytic'])} s).")
+        out.append(text)
     else:
         out.append("delta-SPH in the settling case: not run.")
     return out

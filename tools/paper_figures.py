@@ -133,9 +133,18 @@ def block_extent(runs, name):
     return bottom, bottom + (layers - 1) * spacing + d
 
 
+SPH_SETTLING = ("block_settling_sph", "block_settling_sph_delta")  # the paper's form first, else with delta-SPH
+
+
+def first_run(runs, names):
+    return next((n for n in names if runs.has(n)), None)
+
+
 def densities(runs):
     """Superficial density and physical density (rho_bar / eps) per height slab at release."""
-    name = "block_settling_sph"
+    name = first_run(runs, SPH_SETTLING)
+    if name is None:
+        return None
     release = runs.parameter(name, "coupling.release_time")
     frame = runs.fluid_frame(name, release) if is_number(release) else None
     if not frame or "density" not in frame or "eps" not in frame:
@@ -160,29 +169,31 @@ def densities(runs):
             ax.axhline(zb, color="0.6", lw=0.7)
     ax.set_xlabel("density [kg/m^3]")
     ax.set_ylabel(f"z [m] (t = {frame['time']:g} s; grey: block)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, title=name.replace("block_settling_", "run: "))
     return fig
 
 
 def pressure_init(runs):
-    p = runs.table("block_settling_sph", "profiles/pressure_init.csv")
+    name = first_run(runs, SPH_SETTLING)
+    p = runs.table(name, "profiles/pressure_init.csv") if name else None
     if p is None:
         return None
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.plot(p["p_block"], p["z"], label="block in fluid")
     ax.plot(p["p_fluid_only"], p["z"], label="only fluid")
     ax.plot(p["p_hydrostatic"], p["z"], "k:", label="hydrostatic")
-    extent = block_extent(runs, "block_settling_sph")
+    extent = block_extent(runs, name)
     if extent:
         for zb in extent:
             ax.axhline(zb, color="0.6", lw=0.7)
     ax.set_xlabel("p [Pa]")
     ax.set_ylabel("z [m] (grey: block)")
-    ax.legend()
+    ax.legend(title=name.replace("block_settling_", "run: "))
     return fig
 
 
-def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH", "C0"), ("block_settling_fvm", "DEM-FVM", "C3"))):
+def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH", "C0"), ("block_settling_sph_delta",
+                                   "DEM-SPH, delta-SPH", "C2"), ("block_settling_fvm", "DEM-FVM", "C3"))):
     fig, ax = plt.subplots(figsize=(6, 4))
     found = False
     for name, label, colour in variants:
@@ -194,11 +205,13 @@ def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH", "C0"), ("bl
         t0 = release if is_number(release) else 0.0
         pairs = [(t - t0, abs(v)) for t, v in zip(s["t"], s["v_block"]) if t >= t0]
         ax.plot([a for a, _ in pairs], [b for _, b in pairs], color=colour, lw=1.0, label=label)
-    a = runs.table(variants[0][0], "profiles/settling_analytic.csv")
+    source = first_run(runs, [v[0] for v in variants])
+    a = runs.table(source, "profiles/settling_analytic.csv") if source else None
     if a:
         ax.plot(a["t"], a["v_uniform"], "k:", label="analytic, eps = 0.779")
         if any(math.isfinite(v) for v in a["v_measured"]):
-            ax.plot(a["t"], a["v_measured"], "k--", label=f"analytic, {variants[0][1]} layer eps")
+            label = next(v[1] for v in variants if v[0] == source)
+            ax.plot(a["t"], a["v_measured"], "k--", label=f"analytic, {label} layer eps")
     if not found:
         return None
     ax.set_xlabel("time after release [s]")
@@ -221,7 +234,7 @@ def layer_fraction_time(runs, name="block_settling_fvm"):
     return fig
 
 
-def pressure_levels(runs, names=("block_settling_sph", "block_settling_fvm")):
+def pressure_levels(runs, names=("block_settling_sph", "block_settling_sph_delta", "block_settling_fvm")):
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     found = False
     for name, colour in zip(names, ("C0", "C3", "C2")):
@@ -234,7 +247,8 @@ def pressure_levels(runs, names=("block_settling_sph", "block_settling_fvm")):
         ax.plot(s["t"], s["p_level2"], color=colour, lw=0.6, ls=":", label=f"level 2, {label}")
         ax.plot(s["t"], [a - b for a, b in zip(s["p_level1"], s["p_level2"])], color=colour, lw=1.1,
                 label=f"diff. {label}")
-    analytic = runs.result(names[0], "pressure_difference_analytic")
+    source = first_run(runs, names)
+    analytic = runs.result(source, "pressure_difference_analytic") if source else None
     if is_number(analytic):
         ax.axhline(analytic, color="k", ls="--", label="analytic difference")
     if not found:

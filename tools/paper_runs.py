@@ -68,8 +68,9 @@ class Runs:
         return Missing("n/a (no key)") if value is None else value
 
     def table(self, name, relative):
+        """A CSV of a completed run as {column: values}, or None."""
         path = self.root / name / relative
-        if not path.exists():
+        if not self.has(name) or not path.exists():
             return None
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
@@ -83,7 +84,7 @@ class Runs:
     def fluid_frame(self, name, time):
         """Points and scalar fields of the fluid VTK frame nearest to `time`, or None."""
         pvd = self.root / name / "fluid.pvd"
-        if not pvd.exists():
+        if not self.has(name) or not pvd.exists():
             return None
         frames = re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd.read_text())
         if not frames:

@@ -164,7 +164,28 @@ def rows(runs):
                    "target within 2% of analytic",
                    runs.result("block_settling_sph_delta", "pressure_difference_mean"), NA,
                    runs.result("block_settling_sph_delta", "pressure_difference_analytic"), unit="Pa"))
+    out += delta_settling_rows(runs)
     return out
+
+
+def delta_settling_rows(runs, name="block_settling_sph_delta"):
+    """The settling numbers of the delta-SPH variant (SPH column; its own analytic values)."""
+    label = " (SPH with delta-SPH)"
+    return [
+        row("block_superficial_density_delta", "superficial density in the middle of the block" + label, 779,
+            block_superficial_density(runs, name), NA, _times(1000.0, runs.result(name, "lattice_fluid_fraction")),
+            unit="kg/m^3"),
+        row("bottom_pressure_init_delta", "bottom pressure after initialisation" + label, 2780,
+            runs.result(name, "bottom_pressure_init"), NA, raised_hydrostatic(runs, name), unit="Pa"),
+        row("bottom_pressure_increase_delta", "bottom pressure increase from the block" + label, "82 (expected 115)",
+            runs.result(name, "bottom_pressure_increase_init"), NA,
+            runs.result(name, "bottom_pressure_increase_expected"), unit="Pa"),
+        row("time_to_bottom_delta", "block settling: time from release to the bottom wall" + label, 3.14,
+            runs.result(name, "time_to_bottom"), NA, runs.result(name, "analytic_time_to_bottom_measured"), unit="s"),
+        row("settling_velocity_delta", "block settling velocity (steady part)" + label,
+            "about 2% off analytic (SPH eps)", runs.result(name, "settling_velocity"), NA,
+            runs.result(name, "analytic_settling_velocity_measured"), unit="m/s"),
+    ]
 
 
 def either(runs, prefix, key):
