@@ -14,7 +14,8 @@
 // so the term is the discrete div(eps grad(rho_bar/eps)):
 //   D rho_bar_a / Dt += 2 delta h c sum_b eps_ab V_b psi_ab F,
 //   psi_ab = (rho_bar_a/eps_a - rho_bar_b/eps_b) - rho0 g . r_ab / c^2,
-//   eps_ab = (eps_a + eps_b) / 2,  V_b = m_b / rho_bar_b.
+//   eps_ab = (eps_a + eps_b) / 2,  V_b = m_b / rho_bar_b,
+// g without its components along periodic axes (rate_evaluator.cpp).
 // Antisymmetric (sum_a V_a D rho_bar_a/Dt = 0). With eps = 1 it is the
 // Molteni-Colagrossi term as DualSPHysics writes it. It damps the odd-even
 // density modes that the continuity equation alone never dissipates;

@@ -54,8 +54,14 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   const std::uint32_t* partner = list.partner_indices().data();
   const PairInput* in = inputs_.data();
   const double c = parameters_.eos.sound_speed;
-  const DensityDiffusion diffusion{2.0 * parameters_.density_diffusion * h * c,
-                                   parameters_.eos.reference_density / (c * c) * parameters_.gravity};
+  // The hydrostatic part of the density difference, rho0 g . r_ab / c^2, only
+  // along axes that are not periodic: along a periodic axis the body force
+  // is balanced by viscosity or drag, never by a density gradient (the
+  // driven Poiseuille and cylinder-lattice flows).
+  Vec3 hydrostatic = parameters_.eos.reference_density / (c * c) * parameters_.gravity;
+  for (int axis = 0; axis < 3; ++axis)
+    if (domain_.periodic[axis]) hydrostatic[axis] = 0.0;
+  const DensityDiffusion diffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
   thread_batches_.resize(threads);
 
 #pragma omp parallel num_threads(threads) firstprivate(support2, nu, delta2, r_floor, any_periodic, periodic, length, diffusion)

@@ -4,7 +4,7 @@
 //   cylinder_lattice  steady (mean velocity changes < 0.5% over the last 10%); within 5% of
 //                     Sangani & Acrivos; cubic and quintic spline via --set
 //   hydrostatic       pressure within 2% of rho g z deeper than 2h (the case runs with delta-SPH)
-//   poiseuille again with delta-SPH density diffusion switched on (issue 6)
+//   poiseuille and cylinder_lattice again with delta-SPH density diffusion switched on (issue 6)
 // plus bit-exact restart and the exit codes of bad input and unstable runs.
 #include <gtest/gtest.h>
 
@@ -92,13 +92,15 @@ TEST(SphPaperCases, PoiseuilleMatchesMorrisSeriesWithDensityDiffusion) {
 
 class CylinderLattice : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(CylinderLattice, SteadyMeanVelocityMatchesSanganiAcrivos) {
-  const CaseRun r = run_case("cylinder_lattice", "cylinder_lattice_" + GetParam(), {"sph.kernel=\"" + GetParam() + "\""});
+static void expect_cylinder_lattice_matches_sangani_acrivos(const std::string& kernel, const std::string& out_name,
+                                                          std::vector<std::string> sets) {
+  sets.push_back("sph.kernel=\"" + kernel + "\"");
+  const CaseRun r = run_case("cylinder_lattice", out_name, sets);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto& results = r.summary["results"];
-  EXPECT_EQ(results["kernel"], GetParam());
+  EXPECT_EQ(results["kernel"], kernel);
   const double u = results["mean_velocity"], reference = results["reference_mean_velocity"];
-  std::cout << GetParam() << ": mean velocity " << u << " m/s, Sangani & Acrivos " << reference << " m/s ("
+  std::cout << out_name << ": mean velocity " << u << " m/s, Sangani & Acrivos " << reference << " m/s ("
             << 100 * (u - reference) / reference << "%), change over the last 10% "
             << 100 * results["steady_change"].get<double>() << "%, max-min "
             << 100 * results["steady_variation"].get<double>() << "%\n";
@@ -106,6 +108,16 @@ TEST_P(CylinderLattice, SteadyMeanVelocityMatchesSanganiAcrivos) {
   EXPECT_LT(std::abs(u - reference) / reference, 0.05);
   EXPECT_EQ(first_line(r.out / "profiles/cut1.csv"), "y,u");
   EXPECT_EQ(first_line(r.out / "profiles/cut2.csv"), "y,u");
+}
+
+TEST_P(CylinderLattice, SteadyMeanVelocityMatchesSanganiAcrivos) {
+  expect_cylinder_lattice_matches_sangani_acrivos(GetParam(), "cylinder_lattice_" + GetParam(), {});
+}
+
+// Issue 6: the delta-SPH option must leave the validation cases right.
+TEST_P(CylinderLattice, SteadyMeanVelocityMatchesSanganiAcrivosWithDensityDiffusion) {
+  expect_cylinder_lattice_matches_sangani_acrivos(GetParam(), "cylinder_lattice_diffusion_" + GetParam(),
+                                                  {"sph.density_diffusion=0.1"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, CylinderLattice, ::testing::Values("cubic_spline", "quintic_spline"));
