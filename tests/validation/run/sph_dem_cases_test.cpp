@@ -3,16 +3,24 @@
 // coupling applies it). The suite runs the paper's case files at reduced
 // cost, with the tolerances of the issue held:
 //   single_particle: fluid dx = 8 mm, h = 12 mm (about 2400 particles), 0.1 s
-//     settling, density diffusion off as in the case files; one-way terminal velocity within 1% of the analytic value for
+//     settling; one-way terminal velocity within 1% of the analytic value for
 //     d = 2, 4, 8 mm; for d = 8 mm two-way is slower than one-way.
+//     One-way runs keep the settling damping on to the end: the fluid does
+//     not feel the sphere, and the SPH fluid at rest in this closed box is not
+//     still on its own (a wall instability, DISABLED_ test in
+//     sph_cases_test.cpp: 4-7 mm/s rms 1 s after the damping stops), which
+//     moved the 2 and 4 mm spheres by +2.6% and -1.9%.
 //   porous_block_settling: a 7 x 7 x 10 block in a periodic column 7 sphere
 //     spacings wide (the same force balance per unit area), 10 cm above the
-//     bottom, 0.5 s held; settling velocity within 3% of
-//     analytic_settling_velocity_measured, mean pressure difference within 5%
-//     of the analytic value.
+//     bottom, 0.5 s held, delta-SPH 0.1 (eps-aware, docs/sph.md); settling
+//     velocity within 3% of analytic_settling_velocity_measured, mean
+//     pressure difference within 5% of the analytic value, every summary key
+//     of issue 4 present.
 // Full-size runs: sph_dem_driver_test.cpp (disabled in ctest).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iostream>
 #include <map>
 
 #include "sph_dem_case_runner.hpp"
@@ -35,11 +43,15 @@ nlohmann::json single_particle(double diameter, const std::string& mode) {
     auto overrides = reduced_single_particle;
     overrides.push_back("solids.diameter=" + std::to_string(diameter));
     overrides.push_back("coupling.mode=" + mode);
-    // One-way: the fluid has eps = 1, so delta-SPH (which diffuses rho_bar) is
-    // valid and keeps the fluid at rest quiet enough for the 2 mm sphere.
-    // Two-way keeps the case file's 0 (docs/coupling.md).
-    if (mode == "one-way") overrides.push_back("sph.density_diffusion=0.1");
-    overrides.push_back("case.end_time=" + std::to_string(end_time_for(diameter)));
+    // One-way: the fluid never feels the sphere; it is kept at rest by the
+    // settling damping to the end (see the top of the file). Two-way keeps the
+    // case file's settling and diffusion.
+    const std::string end = std::to_string(end_time_for(diameter));
+    if (mode == "one-way") {
+      overrides.push_back("sph.density_diffusion=0.1");
+      overrides.push_back("sph.settling.duration=" + end);
+    }
+    overrides.push_back("case.end_time=" + end);
     const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_single_" + key);
     cache[key] = run_coupled_case(paper_case("single_particle"), overrides, out);
   }
@@ -57,13 +69,7 @@ TEST_P(SphDemSingleParticle, OneWayTerminalVelocityWithinOnePercentOfAnalytic) {
   EXPECT_TRUE(r["reached_clearance"].get<bool>()) << "the fall ended before the bottom clearance";
 }
 
-INSTANTIATE_TEST_SUITE_P(Diameters, SphDemSingleParticle, ::testing::Values(0.008));
-// Open defect: at the reduced resolution the fluid at rest keeps a velocity
-// noise of a few mm/s (with or without delta-SPH), which moves the 2 and 4 mm
-// spheres' terminal velocities by 2-3% (measured: d = 2 mm +2.6%, d = 4 mm
-// -1.9% with diffusion; d = 4 mm +0.1% without). Enabled again once the fluid
-// at rest is quiet; see docs/coupling.md.
-INSTANTIATE_TEST_SUITE_P(DISABLED_SmallDiameters, SphDemSingleParticle, ::testing::Values(0.002, 0.004));
+INSTANTIATE_TEST_SUITE_P(Diameters, SphDemSingleParticle, ::testing::Values(0.002, 0.004, 0.008));
 
 TEST(SphDemSingleParticleTwoWay, EightMillimetreSphereSettlesSlowerThanOneWay) {
   const auto one = single_particle(0.008, "one-way"), two = single_particle(0.008, "two-way");
@@ -72,27 +78,52 @@ TEST(SphDemSingleParticleTwoWay, EightMillimetreSphereSettlesSlowerThanOneWay) {
   EXPECT_LT(two["results"]["terminal_velocity"].get<double>(), one["results"]["terminal_velocity"].get<double>());
 }
 
-// Disabled: without density diffusion the free-surface column is not stable
-// at rest (p at the levels drifts after the damping stops, a particle at the
-// floor is compressed by 30% at t = 0.68 s); with it, delta-SPH diffuses
-// rho_bar across the block's faces, where eq:state needs rho_bar = eps rho0.
-// Needs the SPH module to diffuse rho_bar / eps (docs/coupling.md).
-TEST(SphDemPorousBlockSettling, DISABLED_VelocityAndPressureDifferenceMatchTheForceBalance) {
+nlohmann::json block_settling(const std::string& name, double density_diffusion) {
   const double width = 7 * 0.00533;
   const std::string w = std::to_string(width);
   const std::vector<std::string> overrides{
       "domain.hi=[" + w + ", " + w + ", 0.24]", "sph.fill[0].hi=[" + w + ", " + w + ", 0.1834]",
       "solids.blocks[0].counts=[7, 7, 10]", "solids.blocks[0].origin=[0.002665, 0.002665, 0.102]",
       "coupling.release_time=0.5", "sph.settling.duration=0.3", "coupling.analysis.levels=[0.01, 0.16]",
-      "coupling.analysis.steady_after=0.8", "case.end_time=2.1", "case.output_interval=0.0"};
-  const auto out = std::filesystem::temp_directory_path() / "laden_sph_dem_block_settling";
-  const auto s = run_coupled_case(paper_case("porous_block_settling"), overrides, out);
+      "coupling.analysis.steady_after=0.8", "case.end_time=2.1", "case.output_interval=0.0",
+      "sph.density_diffusion=" + std::to_string(density_diffusion)};
+  const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_block_settling_" + name);
+  auto summary = run_coupled_case(paper_case("porous_block_settling"), overrides, out);
+  summary["out"] = out.string();
+  return summary;
+}
+
+void expect_block_settling_matches_the_force_balance(const nlohmann::json& s) {
   ASSERT_EQ(s["exit_code"], 0);
   const auto& r = s["results"];
   const double v = r["settling_velocity"], v_measured = r["analytic_settling_velocity_measured"];
   EXPECT_NEAR(v, v_measured, 0.03 * v_measured);
   const double dp = r["pressure_difference_mean"], dp_analytic = r["pressure_difference_analytic"];
   EXPECT_NEAR(dp, dp_analytic, 0.05 * dp_analytic);
+  std::cout << "block settling: v " << v << " m/s (analytic, measured eps " << v_measured << "), dp " << dp
+            << " Pa (analytic " << dp_analytic << "), fluctuation " << r["pressure_difference_fluctuation"] << "\n";
+}
+
+TEST(SphDemPorousBlockSettling, VelocityAndPressureDifferenceMatchTheForceBalance) {
+  const auto s = block_settling("diffusion", 0.1);
+  expect_block_settling_matches_the_force_balance(s);
+  const auto& r = s["results"];
+  for (const char* key : {"time_to_bottom", "settling_velocity", "analytic_settling_velocity_uniform",
+                          "analytic_settling_velocity_measured", "bottom_pressure_init", "pressure_difference_mean",
+                          "pressure_difference_analytic", "pressure_difference_fluctuation"})
+    EXPECT_TRUE(r.contains(key)) << key;
+  std::ifstream profile(std::filesystem::path(s["out"].get<std::string>()) / "profiles/pressure_init.csv");
+  std::string header;
+  std::getline(profile, header);
+  EXPECT_EQ(header, "z,p_block,p_fluid_only,p_hydrostatic");
+}
+
+// Open defect: without density diffusion (the paper's model, the case file's
+// default) this reduced column fails the density guard after release
+// (measured: t = 0.754 s, a fluid particle 1.2 mm above the floor at
+// 1311 kg/m^3, 31% compressed).
+TEST(SphDemPorousBlockSettling, DISABLED_WithoutDensityDiffusionAsThePaper) {
+  expect_block_settling_matches_the_force_balance(block_settling("no_diffusion", 0.0));
 }
 
 }  // namespace
