@@ -7,11 +7,18 @@
 //
 // Reports particle-steps per second ("particle_steps_per_s") on 1 and 2 threads.
 //   bench_dem_bed [--benchmark_filter=4410]
+// `--profile-steps=N [--nx=21 --ny=21]` settles the bed, then runs N steps
+// without the benchmark harness and prints wall and CPU time of those steps
+// (for comparing versions by CPU time on a loaded machine, perf, callgrind).
 #include <benchmark/benchmark.h>
 
 #include <omp.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <map>
 #include <memory>
 
@@ -23,6 +30,9 @@ namespace {
 
 constexpr double diameter = 0.004, density = 1200.0, spacing = 0.00533, dt = 1e-5;
 constexpr double settle_time = 0.1;  // s: every column has landed and come to rest by then
+// Steps per DemSolver::advance call in the timed loop, as a coupled driver
+// calls it once per fluid step (LAMMPS times one `run` of all its steps).
+constexpr int steps_per_call = 100;
 
 std::unique_ptr<DemSolver> settled_bed(int nx, int ny, int nz) {
   Domain domain;
@@ -77,9 +87,10 @@ void run(benchmark::State& state, DemSolver& solver) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   const auto n = static_cast<double>(solver.particles().owned());
-  for (auto _ : state) solver.step();
+  for (auto _ : state) solver.advance(steps_per_call * dt);
   omp_set_num_threads(saved);
-  state.counters["particle_steps_per_s"] = benchmark::Counter(n * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(n * steps_per_call * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["threads"] = threads;
 }
 
@@ -89,7 +100,46 @@ void BM_SettledBed100k(benchmark::State& state) { run(state, bed(100, 100, 10));
 BENCHMARK(BM_SettledBed4410)->Arg(1)->Arg(2)->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SettledBed100k)->Arg(1)->Arg(2)->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMillisecond);
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+int profile(int nx, int ny, int steps, int batch) {
+  DemSolver& solver = bed(nx, ny, 10);
+  const auto n = static_cast<double>(solver.particles().owned());
+  const std::size_t rebuilds0 = solver.neighbours().rebuild_count();
+  const double cpu0 = cpu_seconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (batch <= 1)
+    for (int s = 0; s < steps; ++s) solver.step();
+  else
+    for (int s = 0; s < steps; s += batch) solver.advance(batch * dt);
+  const double cpu = cpu_seconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("spheres %.0f threads %d steps %d rebuilds %zu pairs listed %zu\n", n, omp_get_max_threads(), steps,
+              solver.neighbours().rebuild_count() - rebuilds0, solver.neighbours().pair_count());
+  std::printf("wall %.3f s: %.4g particle-steps/s; cpu %.3f s: %.4g particle-steps per cpu-s\n", wall,
+              n * steps / wall, cpu, n * steps / cpu);
+  return 0;
+}
+
 }  // namespace
 }  // namespace laden::dem
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  int steps = 0, nx = 21, ny = 21, batch = laden::dem::steps_per_call;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--profile-steps=", 16) == 0) steps = std::atoi(argv[i] + 16);
+    if (std::strncmp(argv[i], "--nx=", 5) == 0) nx = std::atoi(argv[i] + 5);
+    if (std::strncmp(argv[i], "--ny=", 5) == 0) ny = std::atoi(argv[i] + 5);
+    if (std::strncmp(argv[i], "--batch=", 8) == 0) batch = std::atoi(argv[i] + 8);
+  }
+  if (steps > 0) return laden::dem::profile(nx, ny, steps, batch);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -74,7 +74,8 @@ struct LinearCoulombTangential {
   // n: contact normal; vt: tangential slip velocity at the contact point;
   // cn: normal damping coefficient; fn: normal force magnitude (signed);
   // history: tangential displacement, updated in place.
-  Vec3 force(const Vec3& n, const Vec3& vt, double cn, double fn, double mu, double dt, Vec3& history) const {
+  [[gnu::always_inline]] Vec3 force(const Vec3& n, const Vec3& vt, double cn, double fn, double mu, double dt,
+                                    Vec3& history) const {
     // Rotate the stored displacement onto the current contact plane, keeping its length.
     const double hn = dot(history, n);
     if (hn != 0.0) {

@@ -9,6 +9,7 @@
 #include "gravity_ramp.hpp"
 #include "parallel_chunks.hpp"
 #include "periodic_box.hpp"
+#include "step_kernels.hpp"
 
 namespace laden::dem {
 
@@ -63,11 +64,26 @@ int DemSolver::advance(double interval) {
   if (!(interval > 0.0)) return 0;
   const int n = std::max(1, static_cast<int>(std::ceil(interval / settings_.time_step * (1.0 - 1e-12))));
   const double dt = interval / n;
-  for (int k = 0; k < n; ++k) step(dt);
+  if (clumps_.empty())
+    advance_free(n, dt, false, 0.0);
+  else
+    for (int k = 0; k < n; ++k) step(dt);
   return n;
 }
 
-void DemSolver::step(double dt) { advance_step(dt, time_ + dt); }
+void DemSolver::step(double dt) {
+  if (clumps_.empty())
+    advance_free(1, dt, false, 0.0);
+  else
+    advance_step(dt, time_ + dt);
+}
+
+void DemSolver::step_to(double t) {
+  if (clumps_.empty())
+    advance_free(1, t - time_, true, t);
+  else
+    advance_step(t - time_, t);
+}
 
 void DemSolver::advance_step(double dt, double t_end) {
   if (!(dt > 0.0)) throw std::invalid_argument("DemSolver: a step must move time forward");
@@ -137,73 +153,10 @@ void DemSolver::compute_forces(double dt_history, double half_kick) {
 // n x F_t for the torques, and the updated tangential history.
 template <bool Periodic, class N, class T>
 void DemSolver::pair_forces(const N& normal, const T& tangential, double dt_history) {
-  const ParticleStore& p = particles_;
-  const auto start = neighbours_.start();
-  const auto partner = neighbours_.partner();
-  Vec3* history = neighbours_.history().data();
-  Vec3* pair_force = neighbours_.pair_force().data();
-  Vec3* pair_cross = neighbours_.pair_n_cross_ft().data();
-  std::uint8_t* touching = neighbours_.touching().data();
-  const Vec3* x = p.position.data();
-  const Vec3* v = p.velocity.data();
-  const Vec3* w = p.angular_velocity.data();
-  const double* radius = p.radius.data();
-  const double* pair_damping = pair_damping_.data();
-  const double* wall_damping = wall_damping_.data();
-  const double mu = settings_.friction;
-  const PeriodicBox& box = box_;
-  const auto wall_start = neighbours_.wall_start();
-  const auto wall_index = neighbours_.wall_index();
-  Vec3* wall_history = neighbours_.wall_history().data();
-  Vec3* wall_force = neighbours_.wall_force().data();
-  Vec3* wall_cross = neighbours_.wall_n_cross_ft().data();
-  std::uint8_t* wall_touching = neighbours_.wall_touching().data();
-  const auto& planes = domain_.walls;
-  const double* wall_mu = wall_mu_.data();
-  const auto n = static_cast<std::ptrdiff_t>(start.size()) - 1;
-
-  for_chunks(n, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-  for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-    const Vec3 xi = x[i];
-    const double ri = radius[i];
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      Vec3 d = xi - x[j];
-      if constexpr (Periodic) d = box.minimum_image(d);
-      const double r2 = norm2(d);
-      const double reach = ri + radius[j];
-      if (r2 >= reach * reach) {
-        if (touching[k]) {
-          touching[k] = 0;
-          history[k] = Vec3{};
-          pair_force[k] = Vec3{};
-          pair_cross[k] = Vec3{};
-        }
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      const Vec3 normal_dir = r > 0.0 ? d * (1.0 / r) : Vec3{0.0, 0.0, 1.0};
-      evaluate_contact(normal, tangential, normal_dir, reach - r, v[i] - v[j], ri * w[i] + radius[j] * w[j],
-                       pair_damping[k], mu, dt_history, history[k], pair_force[k], pair_cross[k]);
-      touching[k] = 1;
-    }
-    for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {  // wall n points into the domain
-      const WallPlane& wall = planes[wall_index[c]];
-      const double overlap = ri - wall.signed_distance(xi);
-      if (overlap <= 0.0) {
-        if (wall_touching[c]) {
-          wall_touching[c] = 0;
-          wall_history[c] = Vec3{};
-          wall_force[c] = Vec3{};
-          wall_cross[c] = Vec3{};
-        }
-        continue;
-      }
-      evaluate_contact(normal, tangential, wall.normal, overlap, v[i] - wall.velocity, ri * w[i], wall_damping[c],
-                       wall_mu[wall_index[c]], dt_history, wall_history[c], wall_force[c], wall_cross[c]);
-      wall_touching[c] = 1;
-    }
-  }
+  const PairKernel<Periodic, N, T> kernel(normal, tangential, box_, settings_.friction, dt_history, neighbours_,
+                                          pair_damping_, wall_damping_, domain_.walls, wall_mu_, particles_);
+  for_chunks(static_cast<std::ptrdiff_t>(particles_.owned()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    kernel.run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
   });
 }
 
@@ -211,60 +164,23 @@ void DemSolver::pair_forces(const N& normal, const T& tangential, double dt_hist
 // and the external force; then the closing half kick of free spheres.
 void DemSolver::gather_forces(double half_kick) {
   ParticleStore& p = particles_;
-  const auto start = neighbours_.start();
-  const auto reverse_start = neighbours_.reverse_start();
-  const auto reverse_pair = neighbours_.reverse_pair();
-  const Vec3* pair_force = neighbours_.pair_force().data();
-  const Vec3* pair_cross = neighbours_.pair_n_cross_ft().data();
-  const std::uint8_t* touching = neighbours_.touching().data();
-  const double xi = gravity_factor();
-  const Vec3 g = settings_.gravity;
-  const double ambient_share = (1.0 - xi) * settings_.ambient_density;
-  const bool external = p.external_force_active;
-  const auto wall_start = neighbours_.wall_start();
-  const Vec3* wall_force = neighbours_.wall_force().data();
-  const Vec3* wall_cross = neighbours_.wall_n_cross_ft().data();
-  const std::uint8_t* wall_touching = neighbours_.wall_touching().data();
   const std::size_t max_contacts = settings_.max_contacts;
+  GatherKernel gather(neighbours_, p, settings_.gravity, max_contacts);
+  gather.set_gravity_factor(gravity_factor(), settings_.ambient_density);
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
   const int flags = reduce_chunks(n, 0, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-  int bad = 0;  // 2: too many contacts
-  for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-    const double ri = p.radius[i];
-    // eq:f_g_damping as g [xi m + (1 - xi) V rho_amb].
-    double weight = xi * p.mass[i];
-    if (ambient_share != 0.0) weight += ambient_share * p.volume[i];
-    Vec3 f = g * weight;
-    if (external) f += p.external_force[i];
-    Vec3 t;
-    std::size_t contacts = 0;
-    Vec3 cross_sum;
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {  // pairs (i, j): force on i
-      f += pair_force[k];
-      cross_sum += pair_cross[k];
-      contacts += touching[k];
+    int bad = 0;  // 2: too many contacts
+    for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+      Vec3 f, t;
+      if (!gather(i, f, t)) bad |= 2;
+      p.force[i] = f;
+      p.torque[i] = t;
+      if (half_kick > 0.0 && !p.fixed[i] && p.clump[i] == no_clump) {
+        p.velocity[i] += f * (half_kick * p.inverse_mass[i]);
+        p.angular_velocity[i] += t * (half_kick * p.inverse_moment_of_inertia[i]);
+      }
     }
-    for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r) {  // pairs (j, i): opposite force
-      const std::uint32_t k = reverse_pair[r];
-      f -= pair_force[k];
-      cross_sum += pair_cross[k];
-      contacts += touching[k];
-    }
-    for (std::uint32_t c = wall_start[i]; c < wall_start[i + 1]; ++c) {
-      f += wall_force[c];
-      cross_sum += wall_cross[c];
-      contacts += wall_touching[c];
-    }
-    t -= ri * cross_sum;
-    p.force[i] = f;
-    p.torque[i] = t;
-    if (contacts > max_contacts) bad |= 2;
-    if (half_kick > 0.0 && !p.fixed[i] && p.clump[i] == no_clump) {
-      p.velocity[i] += f * (half_kick * p.inverse_mass[i]);
-      p.angular_velocity[i] += t * (half_kick * p.inverse_moment_of_inertia[i]);
-    }
-  }
-  return bad;
+    return bad;
   }, [](int a, int b) { return a | b; });
   if (flags & 2)
     for (std::size_t i = 0; i < p.owned(); ++i)

@@ -54,7 +54,7 @@ class DemSolver {
   void step() { step(settings_.time_step); }
   // One step that ends exactly at time t (> time()); drivers use it to land on
   // output, checkpoint and end times.
-  void step_to(double t) { advance_step(t - time_, t); }
+  void step_to(double t);
   // Sub-steps of at most time_step that cover interval exactly; returns their number.
   int advance(double interval);
 
@@ -88,7 +88,11 @@ class DemSolver {
   }
 
  private:
+  // Per-step path (used with clumps): one step of dt ending at t_end.
   void advance_step(double dt, double t_end);
+  // Batched path without clumps (dem_solver_batch.cpp): count steps of dt in
+  // one parallel region; with land, the last one ends exactly at final_end.
+  void advance_free(int count, double dt, bool land, double final_end);
   void rebuild_neighbours();
   // Contact, gravity and external forces at the current state; with
   // half_kick > 0 also the closing half kick of free spheres.

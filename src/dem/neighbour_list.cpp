@@ -100,7 +100,28 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
   if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
   travelled_ = 0.0;
   build_reverse(n);
+  build_derived();
   ++rebuilds_;
+}
+
+void NeighbourList::build_derived() {
+  const std::size_t n = start_.empty() ? 0 : start_.size() - 1;
+  if (reverse_start_.size() != n + 1 || wall_start_.size() != n + 1) return;  // no list yet
+  pair_owner_.resize(partner_.size());
+  wall_owner_.resize(wall_index_.size());
+  contact_start_.resize(n + 1);
+  contact_code_.resize(2 * partner_.size());
+  contact_start_[0] = 0;
+  std::uint32_t r = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      pair_owner_[k] = i;
+      contact_code_[r++] = 2 * k;
+    }
+    for (std::uint32_t q = reverse_start_[i]; q < reverse_start_[i + 1]; ++q) contact_code_[r++] = 2 * reverse_pair_[q] + 1;
+    contact_start_[i + 1] = r;
+    for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c) wall_owner_[c] = i;
+  }
 }
 
 // Runs before the store is permuted: reads particle oi = new_to_old[i].

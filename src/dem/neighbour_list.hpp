@@ -43,14 +43,26 @@ class NeighbourList {
   std::vector<Vec3>& pair_n_cross_ft() { return pair_n_cross_ft_; }
   std::vector<std::uint8_t>& touching() { return touching_; }
   const std::vector<Vec3>& history() const { return history_; }
+  const std::vector<Vec3>& pair_force() const { return pair_force_; }
+  const std::vector<Vec3>& pair_n_cross_ft() const { return pair_n_cross_ft_; }
   const std::vector<std::uint8_t>& touching() const { return touching_; }
   // Per-particle gather: particle i is the first of the pairs
   // [start[i], start[i+1]) and the partner of the pairs reverse_pair[r] for r
   // in [reverse_start[i], reverse_start[i+1]), in increasing pair order.
   std::span<const std::uint32_t> reverse_start() const { return reverse_start_; }
   std::span<const std::uint32_t> reverse_pair() const { return reverse_pair_; }
+  // The same gather as one list: sphere i's pairs are contact_code[r] for r in
+  // [contact_start[i], contact_start[i+1]), code = 2 k + 1 when i is the second
+  // partner of pair k, 2 k when the first; first-partner pairs come first.
+  std::span<const std::uint32_t> contact_start() const { return contact_start_; }
+  std::span<const std::uint32_t> contact_code() const { return contact_code_; }
+  // First partner of each pair, and sphere of each wall candidate (flat loops).
+  std::span<const std::uint32_t> pair_owner() const { return pair_owner_; }
+  std::span<const std::uint32_t> wall_owner() const { return wall_owner_; }
   // Bound on the distance any sphere moved since the last build.
   void add_travel(double distance) { travelled_ += distance; }
+  double travelled() const { return travelled_; }
+  void set_travelled(double distance) { travelled_ = distance; }
   bool needs_rebuild() const { return travelled_ > 0.5 * skin_; }
 
   // Tangential history of the pair (a, b) by particle index, zero if absent.
@@ -66,16 +78,21 @@ class NeighbourList {
   std::vector<Vec3>& wall_n_cross_ft() { return wall_n_cross_ft_; }
   std::vector<std::uint8_t>& wall_touching() { return wall_touching_; }
   const std::vector<std::uint8_t>& wall_touching() const { return wall_touching_; }
+  const std::vector<Vec3>& wall_force() const { return wall_force_; }
+  const std::vector<Vec3>& wall_n_cross_ft() const { return wall_n_cross_ft_; }
   Vec3 wall_history_of(std::uint32_t i, std::uint32_t wall) const;
 
   template <class Visitor> void visit_state(Visitor&& v) {
     v(start_); v(partner_); v(history_); v(pair_force_); v(pair_n_cross_ft_); v(touching_);
     v(reverse_start_); v(reverse_pair_); v(travelled_); v(rebuilds_);
     v(wall_start_); v(wall_index_); v(wall_history_); v(wall_force_); v(wall_n_cross_ft_); v(wall_touching_);
+    build_derived();  // after a restart load
   }
 
  private:
   void build_reverse(std::size_t n);
+  // contact_start/code and the owners, from the CSR lists.
+  void build_derived();
   void build_wall_candidates(const ParticleStore& p);
 
   Domain domain_;
@@ -87,6 +104,7 @@ class NeighbourList {
   std::vector<Vec3> history_, pair_force_, pair_n_cross_ft_;
   std::vector<std::uint8_t> touching_;
   std::vector<std::uint32_t> reverse_start_, reverse_pair_;
+  std::vector<std::uint32_t> contact_start_, contact_code_, pair_owner_, wall_owner_;
   double travelled_ = 0.0;
   std::vector<std::uint32_t> wall_start_, wall_index_;
   std::vector<Vec3> wall_history_, wall_force_, wall_n_cross_ft_;

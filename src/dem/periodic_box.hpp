@@ -30,26 +30,26 @@ struct PeriodicBox {
     }
   }
 
-  Vec3 wrap(Vec3 x) const {
+  [[gnu::always_inline]] Vec3 wrap(Vec3 x) const {
     wrap_axis(x.x, 0);
     wrap_axis(x.y, 1);
     wrap_axis(x.z, 2);
     return x;
   }
-  Vec3 minimum_image(Vec3 d) const {
+  [[gnu::always_inline]] Vec3 minimum_image(Vec3 d) const {
     image_axis(d.x, 0);
     image_axis(d.y, 1);
     image_axis(d.z, 2);
     return d;
   }
   // False outside a non-periodic side and for non-finite coordinates.
-  bool inside(const Vec3& x) const {
+  [[gnu::always_inline]] bool inside(const Vec3& x) const {
     return (x.x >= inside_lo[0]) & (x.x <= inside_hi[0]) & (x.y >= inside_lo[1]) & (x.y <= inside_hi[1]) &
            (x.z >= inside_lo[2]) & (x.z <= inside_hi[2]) & (x.x == x.x) & (x.y == x.y) & (x.z == x.z);
   }
 
  private:
-  void wrap_axis(double& x, int a) const {
+  [[gnu::always_inline]] void wrap_axis(double& x, int a) const {
     if (!periodic[a]) return;
     if (x >= hi[a]) {
       x -= length[a];
@@ -59,7 +59,7 @@ struct PeriodicBox {
       if (x >= hi[a]) x = lo[a];
     }
   }
-  void image_axis(double& d, int a) const {
+  [[gnu::always_inline]] void image_axis(double& d, int a) const {
     if (!periodic[a]) return;
     if (d > half_length[a]) d -= length[a];
     else if (d < -half_length[a]) d += length[a];

@@ -1,0 +1,213 @@
+// Batched stepping of DemSolver for spheres without clumps: a run of steps in
+// one OpenMP region with two barriers per step,
+//   [pair forces of my spheres] | [gather, closing half kick, next opening half
+//   kick and drift of my spheres] |
+// then every thread reads the per-thread flags and takes the same decision
+// (go on, stop for a neighbour rebuild, stop on a numerical failure). The
+// arithmetic per sphere is that of the per-step path (same kernels, same
+// order), so the results do not depend on how steps are grouped into calls nor
+// on the thread count.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "dem_solver.hpp"
+#include "gravity_ramp.hpp"
+#include "parallel_chunks.hpp"
+#include "step_kernels.hpp"
+
+namespace laden::dem {
+
+namespace {
+
+// One cache line per thread for what the barrier publishes.
+struct alignas(64) ThreadFlags {
+  double max_speed2 = 0.0;
+  int bad = 0;  // 1: a sphere outside the domain or non-finite, 2: too many contacts
+};
+
+enum class Stop { done, rebuild, position, contacts };
+
+// Velocity-Verlet updates of free spheres (no clumps), with every loop
+// constant held by value; the loops work on a local copy so stores through the
+// state pointers cannot alias the constants.
+struct FreeSphereUpdate {
+  Vec3* x;
+  Vec3* v;
+  Vec3* w;
+  Vec3* force;
+  Vec3* torque;
+  const double* inverse_mass;
+  const double* inverse_moment;
+  const std::uint8_t* fixed;
+  PeriodicBox box;
+  double dt, half;
+  std::size_t max_contacts;
+
+  FreeSphereUpdate(ParticleStore& p, const PeriodicBox& b, double dt_, std::size_t max_contacts_)
+      : x(p.position.data()), v(p.velocity.data()), w(p.angular_velocity.data()), force(p.force.data()),
+        torque(p.torque.data()), inverse_mass(p.inverse_mass.data()),
+        inverse_moment(p.inverse_moment_of_inertia.data()), fixed(p.fixed.data()), box(b), dt(dt_),
+        half(0.5 * dt_), max_contacts(max_contacts_) {}
+
+  // Opening half kick and drift of sphere i.
+  [[gnu::always_inline]] void open(std::size_t i, ThreadFlags& f) const {
+    if (!fixed[i]) {
+      v[i] += force[i] * (half * inverse_mass[i]);
+      w[i] += torque[i] * (half * inverse_moment[i]);
+      Vec3 xn = x[i] + v[i] * dt;
+      if (box.any_periodic) xn = box.wrap(xn);
+      x[i] = xn;
+    }
+    if (!box.inside(x[i])) f.bad |= 1;  // also catches NaN
+    f.max_speed2 = std::max(f.max_speed2, norm2(v[i]));
+  }
+
+  [[gnu::noinline]] ThreadFlags open_all(std::size_t begin, std::size_t end) const {
+    const FreeSphereUpdate local = *this;
+    ThreadFlags f;
+    for (std::size_t i = begin; i < end; ++i) local.open(i, f);
+    return f;
+  }
+
+  // Gather, closing half kick and, with next, the next step's opening kick and drift.
+  [[gnu::noinline]] ThreadFlags close_and_open(const GatherKernel& gather, std::size_t begin, std::size_t end,
+                                               bool next) const {
+    const FreeSphereUpdate local = *this;
+    const GatherKernel g = gather;
+    ThreadFlags f;
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec3 fi, ti;
+      if (!g(i, fi, ti)) f.bad |= 2;
+      local.force[i] = fi;
+      local.torque[i] = ti;
+      if (!local.fixed[i]) {  // closing half kick
+        local.v[i] += fi * (local.half * local.inverse_mass[i]);
+        local.w[i] += ti * (local.half * local.inverse_moment[i]);
+      }
+    }
+    if (next)
+      for (std::size_t i = begin; i < end; ++i) local.open(i, f);
+    return f;
+  }
+};
+
+}  // namespace
+
+void DemSolver::advance_free(int count, double dt, bool land, double final_end) {
+  if (!(dt > 0.0)) throw std::invalid_argument("DemSolver: a step must move time forward");
+  ParticleStore& p = particles_;
+  const auto n = static_cast<std::ptrdiff_t>(p.owned());
+  const bool serial = n < serial_below || omp_get_max_threads() == 1;
+  std::vector<ThreadFlags> flags(static_cast<std::size_t>(serial ? 1 : omp_get_max_threads()));
+  const PeriodicBox& box = box_;
+  const double half_skin = 0.5 * neighbours_.skin();
+  const double t_damp = settings_.t_damp;
+  const std::size_t max_contacts = settings_.max_contacts;
+
+  // Loop state: every thread advances its own copy identically; thread 0's is kept.
+  struct LoopState {
+    int s = 0;            // current step of the batch
+    bool opened = false;  // its opening kick and drift are done
+    double t = 0.0;       // time at the end of step s once opened
+    std::uint64_t steps = 0;
+    double travelled = 0.0;
+    Stop stop = Stop::done;
+  };
+  LoopState state{0, false, time_, steps_, neighbours_.travelled(), Stop::done};
+
+  for (;;) {
+    model_.visit([&](const auto& normal, const auto& damping, const auto& tangential) {
+      (void)damping;  // folded into the per-pair coefficients at each rebuild
+      auto region = [&](auto periodic_tag, int tid, int nt, LoopState& st, auto&& barrier) {
+        constexpr bool periodic = decltype(periodic_tag)::value;
+        const PairKernel<periodic, std::decay_t<decltype(normal)>, std::decay_t<decltype(tangential)>> pairs(
+            normal, tangential, box, settings_.friction, dt, neighbours_, pair_damping_, wall_damping_,
+            domain_.walls, wall_mu_, p);
+        GatherKernel gather(neighbours_, p, settings_.gravity, max_contacts);
+        const FreeSphereUpdate update(p, box, dt, max_contacts);
+        const std::size_t begin = static_cast<std::size_t>(n * tid / nt);
+        const std::size_t end = static_cast<std::size_t>(n * (tid + 1) / nt);
+        ThreadFlags& mine = flags[static_cast<std::size_t>(tid)];
+
+        // After the barrier that follows a drift: the same decision in every
+        // thread. False: leave the region.
+        auto opened_step = [&]() {
+          ThreadFlags all;
+          for (int k = 0; k < nt; ++k) {
+            all.max_speed2 = std::max(all.max_speed2, flags[static_cast<std::size_t>(k)].max_speed2);
+            all.bad |= flags[static_cast<std::size_t>(k)].bad;
+          }
+          st.opened = true;
+          st.t = land && st.s == count - 1 ? final_end : st.t + dt;
+          ++st.steps;
+          if (all.bad & 1) return st.stop = Stop::position, false;
+          st.travelled += std::sqrt(all.max_speed2) * dt;
+          if (st.travelled > half_skin) return st.stop = Stop::rebuild, false;
+          return true;
+        };
+
+        if (!st.opened) {
+          mine = update.open_all(begin, end);
+          barrier();
+          if (!opened_step()) return;
+        }
+        for (;;) {
+          pairs.run(begin, end);
+          barrier();
+          gather.set_gravity_factor(gravity_ramp(st.t, t_damp), settings_.ambient_density);
+          const bool next = st.s + 1 < count;
+          mine = update.close_and_open(gather, begin, end, next);
+          barrier();
+          bool contacts = false;
+          for (int k = 0; k < nt; ++k) contacts = contacts || (flags[static_cast<std::size_t>(k)].bad & 2);
+          st.opened = false;
+          if (contacts) return void(st.stop = Stop::contacts);
+          if (!next) return void(st.stop = Stop::done);
+          ++st.s;
+          if (!opened_step()) return;
+        }
+      };
+      auto run = [&](auto periodic_tag) {
+        if (serial) {
+          region(periodic_tag, 0, 1, state, [] {});
+          return;
+        }
+#pragma omp parallel
+        {
+          const int tid = omp_get_thread_num();
+          LoopState mine = state;
+          region(periodic_tag, tid, omp_get_num_threads(), mine, [] {
+#pragma omp barrier
+          });
+          if (tid == 0) state = mine;
+        }
+      };
+      if (any_periodic_)
+        run(std::true_type{});
+      else
+        run(std::false_type{});
+    });
+    if (state.stop != Stop::rebuild) break;
+    neighbours_.set_travelled(state.travelled);
+    rebuild_neighbours();
+    state.travelled = neighbours_.travelled();
+    state.stop = Stop::done;
+  }
+  time_ = state.t;
+  steps_ = state.steps;
+  neighbours_.set_travelled(state.travelled);
+  if (state.stop == Stop::position)
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (!box_.inside(p.position[i])) fail_position(i);
+  if (state.stop == Stop::contacts)
+    // The spheres already took the opening kick and drift of the next step;
+    // the run stops at the time of the failing force evaluation.
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (contacts_of(i) > max_contacts) fail_contacts(i);
+}
+
+}  // namespace laden::dem
