@@ -1,13 +1,23 @@
 // coupling.analysis.kind = "porous_block_flow" (the paper, section "Flow
 // through a porous block"): fluid driven by gravity through a block of fixed
-// spheres in a container periodic along gravity. series.csv: t,u_plane, the
-// volume-weighted mean fluid velocity along gravity on the slab at
-// coupling.analysis.plane. The steady window is the last steady_fraction of
-// the time after the fluid gravity starts. summary.json: steady_velocity,
-// layer_fluid_fractions (mean eps_i per layer over the window) and the
-// analytic velocities of the total force balance (sph_dem_analytic.hpp) with
-// eps of the block's lattice everywhere (analytic_velocity_uniform) and with
-// the measured layer values (analytic_velocity_measured).
+// spheres in a container periodic along gravity. series.csv: t,u_plane,u_outside:
+// the volume-weighted mean fluid velocity along gravity on the slab at
+// coupling.analysis.plane (the paper's cross plane), and on the thick slab
+// centred in the gap outside the block, half the gap thick (at least a
+// quarter of the gap from either block face, so eps = 1 there: in steady
+// flow its mean is the same superficial velocity, with less sampling noise).
+// The steady window is the last steady_fraction of the time after the fluid
+// gravity starts. summary.json: steady_velocity (u_plane) and
+// steady_velocity_outside (u_outside) over the window, the relative standard
+// deviation of u_plane there, drag_over_driving (the window mean of
+// sum_i F_D,i / eps_i along gravity over F: 1 in steady flow), layer_fluid_fractions (mean eps_i per layer
+// over the window), the analytic velocities of the total force balance
+// (sph_dem_analytic.hpp) with eps of the block's lattice everywhere
+// (analytic_velocity_uniform) and with the measured layer values
+// (analytic_velocity_measured), and the time the analytic transient from
+// rest, (F / |g|) dU/dt = F - D(U), takes to reach 99% of its steady value
+// with the measured layers (analytic_time_to_99_percent, after the gravity
+// starts; F / |g| = M_f + rho_f V_s is the fluid's momentum per unit U).
 #include <cmath>
 #include <numbers>
 
@@ -18,9 +28,34 @@ namespace laden::run {
 
 namespace {
 
+// Sum over the layers of n_l |F_D(eps_l, U / eps_l)| / eps_l: the drag the fluid feels at superficial speed U.
+double layers_drag_at(const coupling::DragLaw& drag, double diameter, const std::vector<SphereLayer>& layers,
+                      double speed, const FluidProperties& fluid) {
+  double total = 0.0;
+  for (const auto& l : layers)
+    total += l.count * drag_over_fraction(drag, diameter, l.fluid_fraction, speed / l.fluid_fraction, fluid);
+  return total;
+}
+
+// Time for U(t) from rest, (F / |g|) dU/dt = F - D(U) (RK4), to reach 99% of the steady U.
+double analytic_time_to_99_percent(const coupling::DragLaw& drag, double diameter,
+                                   const std::vector<SphereLayer>& layers, double driving, double steady,
+                                   const FluidProperties& fluid) {
+  const double inertia = driving / fluid.gravity;
+  const auto rate = [&](double u) { return (driving - layers_drag_at(drag, diameter, layers, u, fluid)) / inertia; };
+  const double dt = 1e-3 * steady / fluid.gravity;  // U / g is the time scale of the transient
+  double t = 0.0, u = 0.0;
+  while (u < 0.99 * steady && t < 1e4 * dt) {
+    const double k1 = rate(u), k2 = rate(u + 0.5 * dt * k1), k3 = rate(u + 0.5 * dt * k2), k4 = rate(u + dt * k3);
+    u += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    t += dt;
+  }
+  return t;
+}
+
 class BlockFlowAnalysis final : public CoupledAnalysis {
  public:
-  BlockFlowAnalysis(const Config& config, const Domain&)
+  BlockFlowAnalysis(const Config& config, const Domain& domain)
       : steady_fraction_(config.real("coupling.analysis.steady_fraction")),
         plane_(config.real("coupling.analysis.plane")),
         slab_(config.real("coupling.analysis.slab")) {
@@ -29,12 +64,26 @@ class BlockFlowAnalysis final : public CoupledAnalysis {
     lattice_fraction_ = block_region_fluid_fraction(blocks[0], config.real("solids.diameter"));
     axis_ = gravity_axis(config.vec3("fluid.gravity"));
     down_ = config.vec3("fluid.gravity")[axis_] < 0 ? -1.0 : 1.0;
+    if (!domain.periodic[axis_])
+      config.fail("domain.periodic", "the axis of fluid.gravity periodic for the porous_block_flow analysis");
     const double flow_start = config.real("coupling.fluid_gravity_time");
     window_start_ = config.real("case.end_time") - steady_fraction_ * (config.real("case.end_time") - flow_start);
+    // The gap outside the block along gravity (periodic): its middle half.
+    const double s = blocks[0].has("spacing") ? blocks[0].real("spacing") : config.real("solids.diameter");
+    const double lo = blocks[0].vec3("origin")[axis_] - 0.5 * s;
+    const double hi = lo + blocks[0].reals("counts")[axis_] * s;
+    const double gap = domain.length()[axis_] - (hi - lo);
+    if (!(gap > 0.0)) config.fail("solids.blocks", "a block shorter than the container along gravity");
+    // Wrapped into the container: a probe that does not wrap slabs periodically still averages the part inside.
+    const double length = domain.length()[axis_];
+    outside_level_ = domain.lo[axis_] + std::fmod(hi + 0.5 * gap - domain.lo[axis_] + length, length);
+    outside_thickness_ = 0.5 * gap;
   }
 
-  std::vector<std::string> series_columns() const override { return {"u_plane"}; }
-  std::vector<double> series_values(const CoupledProbe& probe) const override { return {plane_velocity(probe)}; }
+  std::vector<std::string> series_columns() const override { return {"u_plane", "u_outside"}; }
+  std::vector<double> series_values(const CoupledProbe& probe) const override {
+    return {plane_velocity(probe), outside_velocity(probe)};
+  }
 
   void observe(const CoupledProbe& probe, io::OutputDir&) override {
     if (probe.time() < window_start_) return;
@@ -43,12 +92,21 @@ class BlockFlowAnalysis final : public CoupledAnalysis {
       layers_ = sphere_layers(p, axis_);
       if (layer_sum_.size() != layers_.level.size()) layer_sum_.assign(layers_.level.size(), 0.0);
     }
+    double drag = 0.0;
     for (std::size_t l = 0; l < layers_.level.size(); ++l) {
       double sum = 0.0;
-      for (auto id : layers_.ids[l]) sum += probe.solid_fluid_fraction(id);
+      for (auto id : layers_.ids[l]) {
+        const double eps = probe.solid_fluid_fraction(id);
+        sum += eps;
+        drag += down_ * probe.solid_drag(id)[axis_] / eps;
+      }
       layer_sum_[l] += sum / static_cast<double>(layers_.ids[l].size());
     }
-    velocity_sum_ += plane_velocity(probe);
+    drag_sum_ += drag;
+    const double u = plane_velocity(probe);
+    velocity_sum_ += u;
+    velocity_square_sum_ += u * u;
+    outside_sum_ += outside_velocity(probe);
     ++samples_;
   }
 
@@ -66,28 +124,49 @@ class BlockFlowAnalysis final : public CoupledAnalysis {
       layer_eps.push_back(layer_sum_[l] / samples_);
       measured.push_back({static_cast<double>(layers_.ids[l].size()), layer_eps.back()});
     }
-    results["steady_velocity"] = samples_ > 0 ? velocity_sum_ / samples_ : NAN;
+    const double n = static_cast<double>(samples_);
+    const double mean = samples_ > 0 ? velocity_sum_ / n : NAN;
+    results["steady_velocity"] = mean;
+    results["steady_velocity_outside"] = samples_ > 0 ? outside_sum_ / n : NAN;
+    results["velocity_fluctuation"] =
+        samples_ > 0 ? std::sqrt(std::max(0.0, velocity_square_sum_ / n - mean * mean)) / std::abs(mean) : NAN;
     results["layer_fluid_fractions"] = layer_eps;
     results["lattice_fluid_fraction"] = lattice_fraction_;
     results["analytic_velocity_uniform"] = analytic_block_flow_velocity(probe.drag(), d, uniform, driving, fluid);
-    results["analytic_velocity_measured"] =
-        measured.empty() ? NAN : analytic_block_flow_velocity(probe.drag(), d, measured, driving, fluid);
+    if (measured.empty()) {
+      results["analytic_velocity_measured"] = NAN;
+    } else {
+      const double u = analytic_block_flow_velocity(probe.drag(), d, measured, driving, fluid);
+      results["analytic_velocity_measured"] = u;
+      results["analytic_time_to_99_percent"] =
+          analytic_time_to_99_percent(probe.drag(), d, measured, driving, u, fluid);
+    }
+    // In steady flow the drag the fluid feels, sum F_D,i / eps_i along gravity, balances F exactly.
+    results["drag_over_driving"] = samples_ > 0 ? drag_sum_ / n / driving : NAN;
     results["fluid_mass"] = probe.fluid_mass();
     results["driving_force"] = driving;
     results["window_start"] = window_start_;
     results["window_samples"] = samples_;
+    results["outside_slab"] = {outside_level_, outside_thickness_};
   }
 
   void save(io::CheckpointWriter& out) const override {
-    out.value(velocity_sum_), out.value(samples_), out.array(layer_sum_);
+    out.value(velocity_sum_), out.value(velocity_square_sum_), out.value(outside_sum_), out.value(drag_sum_);
+    out.value(samples_);
+    out.array(layer_sum_);
   }
   void load(io::CheckpointReader& in) override {
-    velocity_sum_ = in.value<double>(), samples_ = in.value<std::uint64_t>(), layer_sum_ = in.array<double>();
+    velocity_sum_ = in.value<double>(), velocity_square_sum_ = in.value<double>(), outside_sum_ = in.value<double>();
+    drag_sum_ = in.value<double>();
+    samples_ = in.value<std::uint64_t>(), layer_sum_ = in.array<double>();
   }
 
  private:
   double plane_velocity(const CoupledProbe& probe) const {
     return down_ * probe.mean_fluid_velocity(axis_, plane_, slab_)[axis_];
+  }
+  double outside_velocity(const CoupledProbe& probe) const {
+    return down_ * probe.mean_fluid_velocity(axis_, outside_level_, outside_thickness_)[axis_];
   }
 
   double steady_fraction_, plane_, slab_;
@@ -95,9 +174,10 @@ class BlockFlowAnalysis final : public CoupledAnalysis {
   int axis_ = 2;
   double down_ = -1.0;
   double window_start_ = 0.0;
+  double outside_level_ = 0.0, outside_thickness_ = 0.0;
   SphereLayers layers_;
   std::vector<double> layer_sum_;
-  double velocity_sum_ = 0.0;
+  double velocity_sum_ = 0.0, velocity_square_sum_ = 0.0, outside_sum_ = 0.0, drag_sum_ = 0.0;
   std::uint64_t samples_ = 0;
 };
 
