@@ -113,6 +113,7 @@ void BlockVelocityRecord::observe(const CoupledProbe& probe, int axis, double do
 void BlockVelocityRecord::finish(nlohmann::json& results) const {
   if (!results.contains("window") || !results["window"][0].is_number() || !results["window"][1].is_number()) return;
   const double t0 = results["window"][0].get<double>(), t1 = results["window"][1].get<double>();
+  if (!std::isfinite(t0) || !std::isfinite(t1)) return;  // no steady settling in the run (NaN in memory)
   double lo = INFINITY, hi = -INFINITY, sum = 0.0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < time_.size(); ++k) {
