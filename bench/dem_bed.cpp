@@ -87,7 +87,10 @@ void run(benchmark::State& state, DemSolver& solver) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   const auto n = static_cast<double>(solver.particles().owned());
+  const auto rebuilds = solver.neighbours().rebuild_count();
   for (auto _ : state) solver.advance(steps_per_call * dt);
+  state.counters["steps"] = static_cast<double>(steps_per_call * state.iterations());
+  state.counters["neighbour_rebuilds"] = static_cast<double>(solver.neighbours().rebuild_count() - rebuilds);
   omp_set_num_threads(saved);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * steps_per_call * state.iterations(), benchmark::Counter::kIsRate);

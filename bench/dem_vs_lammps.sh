@@ -25,7 +25,11 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 
 laden_rate() {  # threads -> particle-steps/s
   OMP_WAIT_POLICY=$omp_wait OMP_NUM_THREADS=$1 "$bench" --benchmark_filter="4410/$1/" --benchmark_format=json 2> "$work/laden$1.err" \
-    | awk -F': ' '/"particle_steps_per_s"/ {gsub(/,/, "", $2); print $2}'
+    > "$work/laden$1.json"
+  awk -F': ' '/"particle_steps_per_s"/ {gsub(/,/, "", $2); print $2}' "$work/laden$1.json"
+}
+laden_counter() {  # threads, counter name -> value
+  awk -F': ' -v key="\"$2\"" '$1 ~ key {gsub(/,/, "", $2); printf "%.0f\n", $2}' "$work/laden$1.json"
 }
 
 lammps_rate() {  # ranks -> particle-steps/s
@@ -40,6 +44,15 @@ echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" > /dev/null
 l1=$(laden_rate 1); l2=$(laden_rate 2)
 m1=$(lammps_rate 1); m2=$(lammps_rate 2)
 grep -h "settled" "$work/laden1.err" | head -1
+# Both configurations, for a fair comparison: same skin and rebuild rule,
+# settled state, no output in the timed steps.
+echo "laden:  skin 0.4 mm (0.1 d), rebuild when a bound on the largest displacement exceeds half the skin," \
+  "sort by cell at each rebuild, 100 steps per DemSolver::advance call, no output;" \
+  "timed $(laden_counter 1 steps) steps (1 thread) / $(laden_counter 2 steps) (2 threads)," \
+  "neighbour rebuilds $(laden_counter 1 neighbour_rebuilds) / $(laden_counter 2 neighbour_rebuilds)"
+lammps_builds() { awk '/^Neighbor list builds/ {n++; if (n == 2) print $5}' "$work/lammps$1.log"; }
+echo "LAMMPS: skin 0.4 mm (neighbor 0.0004 bin), neigh_modify delay 0 every 1 check yes, newton off," \
+  "thermo every 2000 steps (ke); timed $steps steps, neighbour rebuilds $(lammps_builds 1) (1 rank) / $(lammps_builds 2) (2 ranks)"
 printf "%-28s %16s\n" "run" "particle-steps/s"
 printf "%-28s %16.4g\n" "laden DEM, 1 thread" "$l1" "laden DEM, 2 threads" "$l2" \
   "LAMMPS GRANULAR, 1 rank" "$m1" "LAMMPS GRANULAR, 2 ranks" "$m2"
