@@ -25,7 +25,7 @@ def compare(value, ref):
 
 def verdict(rel, tolerance=AGREE):
     if rel is None:
-        return "cannot be compared (not run)"
+        return "cannot be compared (not run or failed)"
     return f"agrees ({pct(rel)})" if abs(rel) <= tolerance else f"differs by {pct(rel)}"
 
 
@@ -95,7 +95,7 @@ def paragraphs(table, quick):
     b, inc, ttb = r["bottom_pressure_init"], r["bottom_pressure_increase"], r["time_to_bottom"]
     dp, fl, sv = r["pressure_difference"], r["pressure_difference_fluctuation"], r["settling_velocity"]
     text = (f"Porous block settling: the SPH bottom pressure after initialisation is {num(b['sph'])} Pa (paper 2780; "
-            f"the FVM grid is full to its open top, so {num(b['fvm'])} Pa there). The block raises it by "
+            f"FVM {num(b['fvm'])} Pa). The block raises it by "
             f"{num(inc['sph'])} Pa in the SPH, against {num(inc['analytic'])} Pa expected from the raised level "
             f"(paper: 82 against 115)")
     if is_number(inc["sph"]) and is_number(inc["analytic"]):
@@ -139,7 +139,7 @@ def paragraphs(table, quick):
         inc, sv, ttb = (r[k] for k in ("bottom_pressure_increase_delta", "settling_velocity_delta",
                                         "time_to_bottom_delta"))
         text += (f". With it the block raises the bottom pressure by {num(inc['sph'])} Pa against "
-                 f"{num(inc['analytic'])} Pa expected (the paper, without: 82 against 115), settles "
+                 f"{num(inc['analytic'])} Pa expected (the paper, without: 82 against 115), its settling velocity "
                  f"{verdict(relative_difference(sv, 'sph'))} with the analytic velocity at its layer eps and reaches "
                  f"the floor after {num(ttb['sph'])} s (analytic {num(ttb['analytic'])} s).")
         out.append(text)
