@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -102,7 +103,11 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
   ParticleStore& p = particles_;
   const auto n = static_cast<std::ptrdiff_t>(p.owned());
   const bool serial = n < serial_below || omp_get_max_threads() == 1;
-  std::vector<ThreadFlags> flags(static_cast<std::size_t>(serial ? 1 : omp_get_max_threads()));
+  // Per-thread flags on the stack (no allocation in a step) up to 64 threads.
+  const auto max_threads = static_cast<std::size_t>(serial ? 1 : omp_get_max_threads());
+  std::array<ThreadFlags, 64> stack_flags;
+  std::vector<ThreadFlags> heap_flags(max_threads > stack_flags.size() ? max_threads : 0);
+  ThreadFlags* const flags = max_threads > stack_flags.size() ? heap_flags.data() : stack_flags.data();
   const PeriodicBox& box = box_;
   const double half_skin = 0.5 * neighbours_.skin();
   const double t_damp = settings_.t_damp;
