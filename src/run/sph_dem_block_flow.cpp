@@ -10,8 +10,9 @@
 // gravity starts. summary.json: steady_velocity (u_plane) and
 // steady_velocity_outside (u_outside) over the window, the relative standard
 // deviation of u_plane there, drag_over_driving (the window mean of
-// sum_i F_D,i / eps_i along gravity over F: 1 in steady flow), layer_fluid_fractions (mean eps_i per layer
-// over the window), the analytic velocities of the total force balance
+// sum_i F_D,i / eps_i along gravity over F: 1 in steady flow),
+// layer_fluid_fractions (mean eps_i per layer over the window), the
+// analytic velocities of the total force balance
 // (sph_dem_analytic.hpp) with eps of the block's lattice everywhere
 // (analytic_velocity_uniform) and with the measured layer values
 // (analytic_velocity_measured), and the time the analytic transient from
