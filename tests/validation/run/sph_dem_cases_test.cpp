@@ -44,12 +44,16 @@ nlohmann::json single_particle(double diameter, const std::string& mode) {
     overrides.push_back("solids.diameter=" + std::to_string(diameter));
     overrides.push_back("coupling.mode=" + mode);
     // One-way: the fluid never feels the sphere; it is kept at rest by the
-    // settling damping to the end (see the top of the file). Two-way keeps the
-    // case file's settling and diffusion.
+    // settling damping to the end (see the top of the file). Two-way runs the
+    // paper's model, without delta-SPH: with the case file's 0.1 the reduced
+    // two-way d = 8 mm sphere settles faster than one-way (measured 0.1884
+    // against 0.1862 m/s), with 0 slower (0.1845), as the paper found.
     const std::string end = std::to_string(end_time_for(diameter));
     if (mode == "one-way") {
       overrides.push_back("sph.density_diffusion=0.1");
       overrides.push_back("sph.settling.duration=" + end);
+    } else {
+      overrides.push_back("sph.density_diffusion=0.0");
     }
     overrides.push_back("case.end_time=" + end);
     const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_single_" + key);
