@@ -100,7 +100,7 @@ TEST(DemSimulation, RestartThroughACheckpointIsBitExact) {
 }
 
 TEST(DemSimulation, OneAndTwoThreadsGiveTheSameBits) {
-  // 1800 spheres: large enough for the loops to run on threads.
+  // 2304 spheres (two blocks of 12 x 12 x 8): large enough for the loops to run on threads.
   // Two jittered blocks thrown at each other: contacts within a few dozen steps.
   const Config config = parse(R"(
 [case]
