@@ -144,22 +144,16 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
             const double rho_b = pb.superficial_density(), rho_a = pa.superficial_density();
             const double p_diff = pb.pressure_over_density2 * rho_b * rho_b - pa.pressure_over_density2 * rho_a * rho_a;
             const double dd[6] = {d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
-            if (qa >= 0) {
-              const double w = -pb.mass * pb.inverse_density * F;
-              auto& g = gradients[qa];
+            // The pair adds to the wall-gradient sums of each side that is near a wall,
+            // weighted by the other side's volume V = m / rho.
+            const auto accumulate = [&](auto& g, double w) {
               g.G[0] -= w * p_diff * d.x;
               g.G[1] -= w * p_diff * d.y;
               g.G[2] -= w * p_diff * d.z;
               for (int e = 0; e < 6; ++e) g.M[e] += w * dd[e];
-            }
-            if (qb >= 0) {
-              const double w = -pa.mass * pa.inverse_density * F;
-              auto& g = gradients[qb];
-              g.G[0] -= w * p_diff * d.x;
-              g.G[1] -= w * p_diff * d.y;
-              g.G[2] -= w * p_diff * d.z;
-              for (int e = 0; e < 6; ++e) g.M[e] += w * dd[e];
-            }
+            };
+            if (qa >= 0) accumulate(gradients[qa], -pb.mass * pb.inverse_density * F);
+            if (qb >= 0) accumulate(gradients[qb], -pa.mass * pa.inverse_density * F);
           }
         }
       }

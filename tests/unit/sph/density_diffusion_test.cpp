@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "sph_test_box.hpp"
 #include "wcsph_solver.hpp"
 
 using namespace laden;
@@ -17,14 +18,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-Domain periodic_box_2d(double L) {
-  Domain d;
-  d.dimension = 2;
-  d.lo = Vec3{0, 0, 0};
-  d.hi = Vec3{L, L, 0};
-  d.periodic = {true, true, false};
-  return d;
-}
+using test::periodic_box_2d;
 
 WcsphParameters parameters(double dx, double delta) {
   WcsphParameters p;

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "sph_test_box.hpp"
 #include "wcsph_solver.hpp"
 
 using namespace laden;
@@ -11,14 +12,7 @@ using namespace laden::sph;
 
 namespace {
 
-Domain periodic_box_2d(double L) {
-  Domain d;
-  d.dimension = 2;
-  d.lo = Vec3{0, 0, 0};
-  d.hi = Vec3{L, L, 0};
-  d.periodic = {true, true, false};
-  return d;
-}
+using test::periodic_box_2d;
 
 WcsphParameters parameters(double dx, double c) {
   WcsphParameters p;
