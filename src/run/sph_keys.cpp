@@ -22,6 +22,10 @@ void declare_sph_keys(Schema& schema) {
               "delta of delta-SPH density diffusion (Molteni & Colagrossi 2009, hydrostatic part removed); "
               "0: off, as in the paper; DualSPHysics uses 0.1")
       .non_negative();
+  schema.real("sph.artificial_viscosity", 0.0,
+              "alpha of Monaghan's artificial viscosity on approaching fluid pairs; 0: off, as in the paper; "
+              "DualSPHysics uses 0.01")
+      .non_negative();
   schema.real("sph.dt.cfl", 0.25, "CFL coefficient: dt <= C h / (c + max|u|)").positive();
   schema.real("sph.dt.viscous", 0.125, "viscous coefficient: dt <= C h^2 / nu").positive();
   schema.real("sph.dt.force", 0.25, "force coefficient: dt <= C sqrt(h / max|a|)").positive();

@@ -68,6 +68,7 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   p.rates.delta_ratio = config.real("sph.viscosity_delta");
   p.rates.gravity = c.gravity;
   p.rates.density_diffusion = config.real("sph.density_diffusion");
+  p.rates.artificial_viscosity = config.real("sph.artificial_viscosity");
   p.rates.tangential_pressure_gradient = config.boolean("sph.wall.tangential_pressure_gradient");
   p.rates.wall_min_distance = config.real("sph.wall.min_distance") * c.spacing;
   p.spacing = c.spacing;

@@ -20,6 +20,13 @@
 // Molteni-Colagrossi term as DualSPHysics writes it. It damps the odd-even
 // density modes that the continuity equation alone never dissipates;
 // delta = 0 (the paper's model) switches it off.
+// Optional artificial viscosity (Monaghan 1992), the dissipation Robinson et
+// al. (2014) added to SPH-DEM against the pressure fluctuations the paper's
+// conclusions report: for approaching pairs (u_ab . r_ab < 0),
+//   D u_a/Dt += - sum_b m_b Pi_ab grad_a W_ab,
+//   Pi_ab = - alpha c h mu_ab / rho_ab,  mu_ab = u_ab . r_ab / (r_ab^2 + 0.01 h^2),
+// rho_ab the pair's mean superficial density; alpha = 0 (the paper's model)
+// switches it off. Antisymmetric like the pressure term, so momentum is kept.
 #pragma once
 #include "vec3.hpp"
 
@@ -42,6 +49,11 @@ struct DensityDiffusion {
   Vec3 hydrostatic;          // rho0 g / c^2
 };
 
+struct ArtificialViscosity {
+  double coefficient = 0.0;  // alpha c h
+  double eta2 = 0.0;         // 0.01 h^2
+};
+
 struct PairRate {
   Vec3 acceleration;
   double density_rate = 0.0;
@@ -53,9 +65,11 @@ struct PairRate {
 // pairs first (one square root and one division per pair), then calls this.
 template <bool with_diffusion>
 inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, double F, double viscous_F, double nu,
-                     const DensityDiffusion& diffusion, PairRate& rate_a, PairRate& rate_b) {
+                     const DensityDiffusion& diffusion, const ArtificialViscosity& artificial, PairRate& rate_a,
+                     PairRate& rate_b) {
   const Vec3 u = a.velocity - b.velocity;
-  const double u_dot_grad = F * dot(u, d);
+  const double u_dot_d = dot(u, d);
+  const double u_dot_grad = F * u_dot_d;
   rate_a.density_rate += b.mass * u_dot_grad;
   rate_b.density_rate += a.mass * u_dot_grad;
   if constexpr (with_diffusion) {
@@ -65,7 +79,11 @@ inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, doub
     rate_a.density_rate += b.mass * b.inverse_density * psi;
     rate_b.density_rate -= a.mass * a.inverse_density * psi;
   }
-  const double pressure = -(a.pressure_over_density2 + b.pressure_over_density2) * F;
+  double pressure = -(a.pressure_over_density2 + b.pressure_over_density2) * F;
+  if (artificial.coefficient > 0.0 && u_dot_d < 0.0) {
+    const double mean_density = 0.5 * (a.superficial_density() + b.superficial_density());
+    pressure += artificial.coefficient * u_dot_d / ((norm2(d) + artificial.eta2) * mean_density) * F;  // -Pi_ab F
+  }
   const double viscous = nu * (a.inverse_density + b.inverse_density) * viscous_F;
   const Vec3 s = pressure * d + viscous * u;
   rate_a.acceleration += b.mass * s;

@@ -62,9 +62,10 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   for (int axis = 0; axis < 3; ++axis)
     if (domain_.periodic[axis]) hydrostatic[axis] = 0.0;
   const DensityDiffusion diffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
+  const ArtificialViscosity artificial{parameters_.artificial_viscosity * c * h, 0.01 * h * h};
   thread_batches_.resize(threads);
 
-#pragma omp parallel num_threads(threads) firstprivate(support2, nu, delta2, r_floor, any_periodic, periodic, length, diffusion)
+#pragma omp parallel num_threads(threads) firstprivate(support2, nu, delta2, r_floor, any_periodic, periodic, length, diffusion, artificial)
   {
     const K kernel = kernel_in;  // in the region: not reached through a pointer to shared data
     const int t = omp_get_thread_num();
@@ -136,7 +137,7 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
         const PairInput& pb = in[b];
         const Vec3 d{bx[j], by[j], bz[j]};
         const double F = bF[j];
-        add_pair<with_diffusion>(pa, pb, d, F, bviscous[j], nu, diffusion, rate_a, rates[b]);
+        add_pair<with_diffusion>(pa, pb, d, F, bviscous[j], nu, diffusion, artificial, rate_a, rates[b]);
         if constexpr (with_gradient) {
           const std::int32_t qb = wall_index[b];
           if (qa >= 0 || qb >= 0) {

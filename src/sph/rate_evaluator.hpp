@@ -28,6 +28,7 @@ struct RateParameters {
   Vec3 gravity;
   double wall_min_distance = 0.0;  // floor of d_a in the ghost velocity factor, m
   double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
+  double artificial_viscosity = 0.0;  // alpha of Monaghan's artificial viscosity (pair_terms.hpp); 0: off
   bool tangential_pressure_gradient = true;  // ghost pressure follows the fluid's gradient along the wall
 };
 
