@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
+#include <vector>
 #include <ctime>
 #include <map>
 #include <memory>
@@ -109,6 +111,30 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// FNV-1a over the bits of the sphere states in id order: two versions of the
+// solver that should give the same bits print the same hash.
+std::uint64_t state_hash(const ParticleStore& p) {
+  std::vector<std::size_t> by_id(p.owned());
+  for (std::size_t i = 0; i < p.owned(); ++i) by_id[static_cast<std::size_t>(p.id[i])] = i;
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const Vec3& v) {
+    for (int a = 0; a < 3; ++a) {
+      const double value = v[a];
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      for (int b = 0; b < 8; ++b) h = (h ^ ((bits >> (8 * b)) & 0xffu)) * 1099511628211ull;
+    }
+  };
+  for (const std::size_t i : by_id) {
+    mix(p.position[i]);
+    mix(p.velocity[i]);
+    mix(p.angular_velocity[i]);
+    mix(p.force[i]);
+    mix(p.torque[i]);
+  }
+  return h;
+}
+
 int profile(int nx, int ny, int steps, int batch) {
   DemSolver& solver = bed(nx, ny, 10);
   const auto n = static_cast<double>(solver.particles().owned());
@@ -125,6 +151,8 @@ int profile(int nx, int ny, int steps, int batch) {
               solver.neighbours().rebuild_count() - rebuilds0, solver.neighbours().pair_count());
   std::printf("wall %.3f s: %.4g particle-steps/s; cpu %.3f s: %.4g particle-steps per cpu-s\n", wall,
               n * steps / wall, cpu, n * steps / cpu);
+  std::printf("state hash %016llx (positions, velocities, spins, forces, torques by id order)\n",
+              static_cast<unsigned long long>(state_hash(solver.particles())));
   return 0;
 }
 
