@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "errors.hpp"
 #include "gravity_ramp.hpp"
@@ -155,9 +156,13 @@ template <bool Periodic, class N, class T>
 void DemSolver::pair_forces(const N& normal, const T& tangential, double dt_history) {
   const PairKernel<Periodic, N, T> kernel(normal, tangential, box_, settings_.friction, dt_history, neighbours_,
                                           pair_damping_, wall_damping_, domain_.walls, wall_mu_, particles_);
-  for_chunks(static_cast<std::ptrdiff_t>(particles_.owned()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-    kernel.run(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-  });
+  const auto n = static_cast<std::ptrdiff_t>(particles_.owned());
+  if (n < serial_below || omp_get_max_threads() == 1) {
+    kernel.run(static_cast<std::size_t>(n), 0, 1);
+    return;
+  }
+#pragma omp parallel
+  kernel.run(static_cast<std::size_t>(n), omp_get_thread_num(), omp_get_num_threads());
 }
 
 // Per sphere: pair and wall contributions in a fixed order, gravity (eq:f_g_damping)

@@ -18,6 +18,7 @@
 #include "dem_solver.hpp"
 #include "gravity_ramp.hpp"
 #include "parallel_chunks.hpp"
+#include "spin_barrier.hpp"
 #include "step_kernels.hpp"
 
 namespace laden::dem {
@@ -80,19 +81,47 @@ struct FreeSphereUpdate {
     const FreeSphereUpdate local = *this;
     const GatherKernel g = gather;
     ThreadFlags f;
-    for (std::size_t i = begin; i < end; ++i) {
-      Vec3 fi, ti;
-      if (!g(i, fi, ti)) f.bad |= 2;
-      local.force[i] = fi;
-      local.torque[i] = ti;
-      if (!local.fixed[i]) {  // closing half kick
-        local.v[i] += fi * (local.half * local.inverse_mass[i]);
-        local.w[i] += ti * (local.half * local.inverse_moment[i]);
-      }
-    }
+    // One pass over the spheres: sphere i's next opening kick needs only its
+    // own new force, so it follows its closing kick at once (same operations
+    // as a separate open pass, one read of the sphere's state less).
     if (next)
-      for (std::size_t i = begin; i < end; ++i) local.open(i, f);
+      for (std::size_t i = begin; i < end; ++i) local.close_open(g, i, f);
+    else
+      for (std::size_t i = begin; i < end; ++i) local.close(g, i, f);
     return f;
+  }
+
+  [[gnu::always_inline]] void close(const GatherKernel& g, std::size_t i, ThreadFlags& f) const {
+    Vec3 fi, ti;
+    if (!g(i, fi, ti)) f.bad |= 2;
+    force[i] = fi;
+    torque[i] = ti;
+    if (!fixed[i]) {  // closing half kick
+      v[i] += fi * (half * inverse_mass[i]);
+      w[i] += ti * (half * inverse_moment[i]);
+    }
+  }
+
+  // close(), then open() with the force and torque still in registers.
+  [[gnu::always_inline]] void close_open(const GatherKernel& g, std::size_t i, ThreadFlags& f) const {
+    Vec3 fi, ti;
+    if (!g(i, fi, ti)) f.bad |= 2;
+    force[i] = fi;
+    torque[i] = ti;
+    Vec3 vi = v[i];
+    if (!fixed[i]) {
+      const Vec3 wi = w[i];
+      const double kick_v = half * inverse_mass[i], kick_w = half * inverse_moment[i];
+      vi += fi * kick_v;  // closing half kick
+      vi += fi * kick_v;  // next opening half kick
+      w[i] = (wi + ti * kick_w) + ti * kick_w;
+      v[i] = vi;
+      Vec3 xn = x[i] + vi * dt;
+      if (box.any_periodic) xn = box.wrap(xn);
+      x[i] = xn;
+    }
+    if (!box.inside(x[i])) f.bad |= 1;  // also catches NaN
+    f.max_speed2 = std::max(f.max_speed2, norm2(vi));
   }
 };
 
@@ -161,7 +190,7 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
           if (!opened_step()) return;
         }
         for (;;) {
-          pairs.run(begin, end);
+          pairs.run(static_cast<std::size_t>(n), tid, nt);
           barrier();
           gather.set_gravity_factor(gravity_ramp(st.t, t_damp), settings_.ambient_density);
           const bool next = st.s + 1 < count;
@@ -181,13 +210,18 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
           region(periodic_tag, 0, 1, state, [] {});
           return;
         }
-#pragma omp parallel
+        const int team = omp_get_max_threads();
+        SpinBarrier sync(team);
+#pragma omp parallel num_threads(team)
         {
           const int tid = omp_get_thread_num();
           LoopState mine = state;
-          region(periodic_tag, tid, omp_get_num_threads(), mine, [] {
+          if (omp_get_num_threads() == team)
+            region(periodic_tag, tid, team, mine, [&sync] { sync.wait(); });
+          else  // a smaller team than asked for (thread limit): OpenMP's barrier
+            region(periodic_tag, tid, omp_get_num_threads(), mine, [] {
 #pragma omp barrier
-          });
+            });
           if (tid == 0) state = mine;
         }
       };

@@ -8,10 +8,12 @@
 //                 order, plus gravity (eq:f_g_damping) and F^int of eq:sp_newton.
 // No kernel writes another sphere's data, so chunks of spheres run in parallel.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "contact_lanes.hpp"
 #include "contact_laws.hpp"
 #include "domain.hpp"
 #include "neighbour_list.hpp"
@@ -109,12 +111,38 @@ struct PairKernel {
     wall_touching[c] = 1;
   }
 
-  // The pairs and wall candidates of spheres [begin, end), as flat loops in
-  // one out-of-line function working on a local copy of the kernel.
-  [[gnu::noinline]] void run(std::size_t begin, std::size_t end) const {
+  // Pairs [k, k_end): blocks of lanes (contact_lanes.hpp), the rest one by one.
+  [[gnu::target("avx2"), gnu::noinline]] void pairs_avx2(std::size_t k, std::size_t k_end) const {
+    const PairKernel local = *this;  // see run()
+    for (; k + lanes4::width <= k_end; k += lanes4::width)
+      lanes4::pair_block<Periodic>(local, static_cast<std::uint32_t>(k));
+    for (; k < k_end; ++k) local.pair(static_cast<std::uint32_t>(k));
+  }
+  [[gnu::noinline]] void pairs_sse2(std::size_t k, std::size_t k_end) const {
+    const PairKernel local = *this;  // see run()
+    for (; k + lanes2::width <= k_end; k += lanes2::width)
+      lanes2::pair_block<Periodic>(local, static_cast<std::uint32_t>(k));
+    for (; k < k_end; ++k) local.pair(static_cast<std::uint32_t>(k));
+  }
+
+  // Share `part` of `parts` of all the contacts: the pairs and wall
+  // candidates form one index range [0, pairs + walls) cut into equal pieces,
+  // so every thread gets the same number of contacts whatever their spread
+  // over the spheres (in the bed sorted by cell the wall contacts all belong
+  // to the bottom layer, and the top layer owns no pair). Each contact writes
+  // only its own slots, so any cut gives the same bits. Flat loops in one
+  // out-of-line function working on a local copy of the kernel.
+  [[gnu::noinline]] void run(std::size_t n, int part, int parts) const {
     const PairKernel local = *this;
-    for (std::uint32_t k = start[begin], k_end = start[end]; k < k_end; ++k) local.pair(k);
-    for (std::uint32_t c = wall_start[begin], c_end = wall_start[end]; c < c_end; ++c) local.wall(c);
+    const std::size_t pairs = start[n], total = pairs + wall_start[n];
+    const std::size_t lo = total * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+    const std::size_t hi = total * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
+    if (__builtin_cpu_supports("avx2"))
+      local.pairs_avx2(std::min(lo, pairs), std::min(hi, pairs));
+    else
+      local.pairs_sse2(std::min(lo, pairs), std::min(hi, pairs));
+    for (std::size_t c = std::max(lo, pairs) - pairs, c_end = std::max(hi, pairs) - pairs; c < c_end; ++c)
+      local.wall(static_cast<std::uint32_t>(c));
   }
 };
 
