@@ -160,6 +160,9 @@ def rows(runs):
     out.append(row("pressure_difference_fluctuation_delta", "SPH pressure difference: relative standard deviation "
                    "with delta-SPH", "target 5x smaller than without", with_delta, NA, NA,
                    note=f"SPH {ratio:.2g}x smaller than without" if ratio else ""))
+    out.append(row("pressure_difference_fluctuation_ratio", "SPH pressure difference: relative standard deviation "
+                   "without delta-SPH over with it", "target at least 5", ratio if ratio else NA, NA, NA,
+                   note="ratio of the two runs"))
     out.append(row("pressure_difference_delta", "SPH pressure difference mean with delta-SPH",
                    "target within 2% of analytic",
                    runs.result("block_settling_sph_delta", "pressure_difference_mean"), NA,

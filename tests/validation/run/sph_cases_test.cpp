@@ -171,12 +171,12 @@ TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
   EXPECT_NE(r.output.find("fluid particle"), std::string::npos) << r.output;
 }
 
-// Open defect (the SPH wall model): water at rest in the single-particle
-// container (Wendland C2, delta-SPH 0.1, dx = 8 mm, h = 12 mm) does not stay
-// at rest once the settling damping stops at 0.3 s. Its kinetic energy grows
-// (about 7/s) from the side walls, most near the free surface; filling the
-// container to the lid moves it along the whole walls but does not remove it,
-// and without the tangential ghost pressure gradient the run fails.
+// Open defect: water at rest in the single-particle container (Wendland C2,
+// delta-SPH 0.1, dx = 8 mm, h = 12 mm) does not stay at rest once the
+// settling damping stops at 0.3 s. The walls seed it, but it is the cubic
+// start lattice rearranging under the hydrostatic pressure (with periodic
+// sides a 5% jitter gives more: docs/sph.md), with nothing to dissipate it;
+// sph.artificial_viscosity = 0.05 brings it to 1.3 mm/s, still above the limit.
 // Measured at t = 1.2 s: rms velocity 4.6 mm/s, max speed 27 mm/s. Threshold:
 // 1% of the 2 mm sphere's terminal velocity (0.07 m/s), what a one-way
 // settling test in this fluid needs.

@@ -7,7 +7,7 @@
 //     d = 2, 4, 8 mm; for d = 8 mm two-way is slower than one-way.
 //     One-way runs keep the settling damping on to the end: the fluid does
 //     not feel the sphere, and the SPH fluid at rest in this closed box is not
-//     still on its own (a wall instability, DISABLED_ test in
+//     still on its own (the start lattice rearranges, DISABLED_ test in
 //     sph_cases_test.cpp: 4-7 mm/s rms 1 s after the damping stops), which
 //     moved the 2 and 4 mm spheres by +2.6% and -1.9%.
 //   porous_block_settling: a 7 x 7 x 10 block in a periodic column 7 sphere
@@ -82,7 +82,8 @@ TEST(SphDemSingleParticleTwoWay, EightMillimetreSphereSettlesSlowerThanOneWay) {
   EXPECT_LT(two["results"]["terminal_velocity"].get<double>(), one["results"]["terminal_velocity"].get<double>());
 }
 
-nlohmann::json block_settling(const std::string& name, double density_diffusion) {
+// density_diffusion and artificial_viscosity: the two SPH stabilisers (docs/coupling.md).
+nlohmann::json block_settling(const std::string& name, double density_diffusion, double artificial_viscosity) {
   const double width = 7 * 0.00533;
   const std::string w = std::to_string(width);
   const std::vector<std::string> overrides{
@@ -90,7 +91,8 @@ nlohmann::json block_settling(const std::string& name, double density_diffusion)
       "solids.blocks[0].counts=[7, 7, 10]", "solids.blocks[0].origin=[0.002665, 0.002665, 0.102]",
       "coupling.release_time=0.5", "sph.settling.duration=0.3", "coupling.analysis.levels=[0.01, 0.16]",
       "coupling.analysis.steady_after=0.8", "case.end_time=2.1", "case.output_interval=0.0",
-      "sph.density_diffusion=" + std::to_string(density_diffusion)};
+      "sph.density_diffusion=" + std::to_string(density_diffusion),
+      "sph.artificial_viscosity=" + std::to_string(artificial_viscosity)};
   const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_block_settling_" + name);
   auto summary = run_coupled_case(paper_case("porous_block_settling"), overrides, out);
   summary["out"] = out.string();
@@ -109,7 +111,7 @@ void expect_block_settling_matches_the_force_balance(const nlohmann::json& s) {
 }
 
 TEST(SphDemPorousBlockSettling, VelocityAndPressureDifferenceMatchTheForceBalance) {
-  const auto s = block_settling("diffusion", 0.1);
+  const auto s = block_settling("diffusion", 0.1, 0.0);
   expect_block_settling_matches_the_force_balance(s);
   const auto& r = s["results"];
   for (const char* key : {"time_to_bottom", "settling_velocity", "analytic_settling_velocity_uniform",
@@ -122,12 +124,15 @@ TEST(SphDemPorousBlockSettling, VelocityAndPressureDifferenceMatchTheForceBalanc
   EXPECT_EQ(header, "z,p_block,p_fluid_only,p_hydrostatic");
 }
 
-// Open defect: without density diffusion (the paper's model, the case file's
-// default) this reduced column fails the density guard after release
-// (measured: t = 0.754 s, a fluid particle 1.2 mm above the floor at
-// 1311 kg/m^3, 31% compressed).
+// Open defect: the paper's model, without density diffusion. Alone it fails
+// the density guard after release (measured: t = 0.754 s, a fluid particle
+// 1.2 mm above the floor at 1311 kg/m^3, 31% compressed); with the case
+// file's artificial viscosity (alpha 0.05) it runs, but the block settles
+// 3.7% below the force balance (quick-tier column, to 2.5 s: 0.06558 against 0.06811 m/s; pressure
+// difference +1.9%, relative fluctuation 0.53; with alpha 0.02 it runs at
+// 0.032 m/s), so this stays disabled.
 TEST(SphDemPorousBlockSettling, DISABLED_WithoutDensityDiffusionAsThePaper) {
-  expect_block_settling_matches_the_force_balance(block_settling("no_diffusion", 0.0));
+  expect_block_settling_matches_the_force_balance(block_settling("no_diffusion", 0.0, 0.05));
 }
 
 }  // namespace
