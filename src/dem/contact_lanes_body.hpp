@@ -137,6 +137,8 @@ template <bool Periodic, class Kernel>
   const Real r2 = dot(d, d);
   const Real ri = gather(kernel.radius, I), rj = gather(kernel.radius, J);
   const Real reach = ri + rj;
+  // (A NaN distance is out of contact here but evaluated by pair(); it cannot
+  // reach a force evaluation: the drift's guard stops the run first.)
   const Mask contact = r2 < reach * reach;
   std::uint8_t* const touching = kernel.touching + k0;
   Vec3* const history = kernel.history + k0;
