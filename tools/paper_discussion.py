@@ -133,7 +133,9 @@ def paragraphs(table, quick):
     if is_number(fd["sph"]):
         without = r["pressure_difference_fluctuation"]["sph"]
         text = (f"delta-SPH in the settling case: the pressure-difference fluctuation is {num(fd['sph'], 2)} ("
-                + (fd["note"] if fd["note"] else f"the run without it: {without}") + "; target 5x smaller), its mean "
+                + (fd["note"] if fd["note"] else f"the run without it: {without}") + "; target 5x smaller; the run "
+                "without it is the paper's model with the case file's artificial viscosity 0.05, without which it "
+                "fails the density guard), its mean "
                 f"{verdict(relative_difference(r['pressure_difference_delta'], 'sph'))} with the analytic value "
                 "(target 2%)")
         inc, sv, ttb = (r[k] for k in ("bottom_pressure_increase_delta", "settling_velocity_delta",

@@ -45,9 +45,12 @@ nlohmann::json single_particle(double diameter, const std::string& mode) {
     overrides.push_back("coupling.mode=" + mode);
     // One-way: the fluid never feels the sphere; it is kept at rest by the
     // settling damping to the end (see the top of the file). Two-way runs the
-    // paper's model, without delta-SPH: with the case file's 0.1 the reduced
-    // two-way d = 8 mm sphere settles faster than one-way (measured 0.1884
-    // against 0.1862 m/s), with 0 slower (0.1845), as the paper found.
+    // case file's fluid: the paper's model without delta-SPH, with artificial
+    // viscosity 0.05. The sign of two-way minus one-way follows the fluid's
+    // stabilisation (docs/coupling.md): delta-SPH 0.1 without artificial
+    // viscosity made the reduced d = 8 mm sphere faster than one-way (0.1884
+    // against 0.1862 m/s); the case file's fluid makes it slower (0.18425
+    // against 0.18617), as the paper found.
     const std::string end = std::to_string(end_time_for(diameter));
     if (mode == "one-way") {
       overrides.push_back("sph.density_diffusion=0.1");
