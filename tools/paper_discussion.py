@@ -134,7 +134,7 @@ def paragraphs(table, quick):
         without = r["pressure_difference_fluctuation"]["sph"]
         text = (f"delta-SPH in the settling case: the pressure-difference fluctuation is {num(fd['sph'], 2)} ("
                 + (fd["note"] if fd["note"] else f"the run without it: {without}") + "; target 5x smaller; the run "
-                "without it is the paper's model with the case file's artificial viscosity 0.05, without which it "
+                "without it is the paper's model with artificial viscosity 0.05, without which it "
                 "fails the density guard), its mean "
                 f"{verdict(relative_difference(r['pressure_difference_delta'], 'sph'))} with the analytic value "
                 "(target 2%)")

@@ -127,13 +127,15 @@ TEST(SphDemPorousBlockSettling, VelocityAndPressureDifferenceMatchTheForceBalanc
   EXPECT_EQ(header, "z,p_block,p_fluid_only,p_hydrostatic");
 }
 
-// Open defect: the paper's model, without density diffusion. Alone it fails
-// the density guard after release (measured: t = 0.754 s, a fluid particle
-// 1.2 mm above the floor at 1311 kg/m^3, 31% compressed); with the case
-// file's artificial viscosity (alpha 0.05) it runs, but the block settles
+// Open defect: the paper's model, without density diffusion (the case file
+// uses delta-SPH 0.1). Alone it fails the density guard after release
+// (measured: t = 0.754 s, a fluid particle 1.2 mm above the floor at
+// 1311 kg/m^3, 31% compressed); with artificial viscosity 0.05 it runs, but
+// the block settles
 // 3.7% below the force balance (quick-tier column, to 2.5 s: 0.06558 against 0.06811 m/s; pressure
 // difference +1.9%, relative fluctuation 0.53; with alpha 0.02 it runs at
-// 0.032 m/s), so this stays disabled.
+// 0.032 m/s; at full size, alpha 0.05, the block tilts by 1.6 degrees and
+// settles 15% slow), so this stays disabled.
 TEST(SphDemPorousBlockSettling, DISABLED_WithoutDensityDiffusionAsThePaper) {
   expect_block_settling_matches_the_force_balance(block_settling("no_diffusion", 0.0, 0.05));
 }
