@@ -133,7 +133,7 @@ def block_extent(runs, name):
     return bottom, bottom + (layers - 1) * spacing + d
 
 
-SPH_SETTLING = ("block_settling_sph", "block_settling_sph_delta")  # the paper's form first, else with delta-SPH
+SPH_SETTLING = ("block_settling_sph_delta", "block_settling_sph")  # the case default (delta-SPH) first, else the paper's model
 
 
 def first_run(runs, names):
@@ -192,7 +192,7 @@ def pressure_init(runs):
     return fig
 
 
-def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH", "C0"), ("block_settling_sph_delta",
+def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH, paper's model", "C0"), ("block_settling_sph_delta",
                                    "DEM-SPH, delta-SPH", "C2"), ("block_settling_fvm", "DEM-FVM", "C3"))):
     fig, ax = plt.subplots(figsize=(6, 4))
     found = False

@@ -63,7 +63,7 @@ def figures():
         ("Beyond the paper: SPH pressure difference without and with delta-SPH", "fix 2",
          lambda runs: figs.side_by_side(runs, lambda rr, name: figs.pressure_levels(rr, (name,)),
                                         ("block_settling_sph", "block_settling_sph_delta"),
-                                        ("without delta-SPH (the paper)", "with delta-SPH"))),
+                                        ("the paper's model (artificial viscosity 0.05)", "with delta-SPH (the case default)"))),
     ]
 
 
