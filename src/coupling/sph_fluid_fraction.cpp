@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fluid_solid_lanes.hpp"
 #include "sph_kernel_batch.hpp"
 
 namespace laden::coupling {
@@ -32,6 +33,8 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
                                std::vector<double>& eps) const {
   const auto n = static_cast<std::ptrdiff_t>(fluid.size());
   eps.resize(fluid.size());
+  const int lanes = sph::lane_width(0);
+  const sph::PeriodicImages images = periodic_images(domain_);
   std::visit(
       [&](const auto& k) {
 #pragma omp parallel
@@ -44,9 +47,8 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
             double solid = 0.0;  // sum_i V_i W_ai
             if (m > 0) {
               batch.reserve(m);
-              for (std::size_t j = 0; j < m; ++j)
-                batch.r2[j] = norm2(domain_.minimum_image(fluid[a] - solids[partners[j]]));
-              kernel_values(k, batch.r2.data(), batch.w.data(), m);  // 0 beyond the support
+              kernel_weights(lanes, k, fluid[a], solids.data(), partners.data(), m, images,
+                             batch.w.data());  // 0 beyond the support
               for (std::size_t j = 0; j < m; ++j) solid += solid_volume[partners[j]] * batch.w[j];
             }
             if (solid > 0.0) solid /= wall_factor(fluid[a]);  // eq:fluid-fraction-boundary

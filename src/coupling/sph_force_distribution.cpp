@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "fluid_solid_lanes.hpp"
+#include "sph_kernel_batch.hpp"
+
 namespace laden::coupling {
 
 namespace {
@@ -23,22 +26,30 @@ void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const 
   const auto n = static_cast<std::ptrdiff_t>(fluid.owned());
   force.assign(fluid.owned(), Vec3{});
   const std::vector<Vec3> scale = force_per_weight(samples, interaction);
+  const int lanes = sph::lane_width(0);
+  const sph::PeriodicImages images = periodic_images(domain);
   std::visit(
       [&](const auto& k) {
-        const double support2 = k.support() * k.support();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::ptrdiff_t a = 0; a < n; ++a) {
-          const auto partners = pairs.solids_of(a);
-          if (partners.empty()) continue;
-          const double volume = fluid.mass[a] / fluid.density[a];
-          Vec3 f;
-          for (std::uint32_t i : partners) {
-            if (!(samples[i].weight > 0.0)) continue;
-            const double r2 = norm2(domain.minimum_image(fluid.position[a] - solids[i]));
-            if (r2 >= support2) continue;
-            f -= (volume * k.packed_value(std::sqrt(r2))) * scale[i];  // W as the sampling evaluates it
+#pragma omp parallel
+        {
+          KernelBatch batch;
+#pragma omp for schedule(dynamic, 256)
+          for (std::ptrdiff_t a = 0; a < n; ++a) {
+            const auto partners = pairs.solids_of(a);
+            if (partners.empty()) continue;
+            const std::size_t m = partners.size();
+            batch.reserve(m);
+            // W as the sampling evaluates it, bit for bit (0 beyond the support).
+            kernel_weights(lanes, k, fluid.position[a], solids.data(), partners.data(), m, images, batch.w.data());
+            const double volume = fluid.mass[a] / fluid.density[a];
+            Vec3 f;
+            for (std::size_t j = 0; j < m; ++j) {
+              const std::uint32_t i = partners[j];
+              if (!(samples[i].weight > 0.0) || batch.w[j] == 0.0) continue;
+              f -= (volume * batch.w[j]) * scale[i];
+            }
+            force[a] = f;
           }
-          force[a] = f;
         }
       },
       kernel);

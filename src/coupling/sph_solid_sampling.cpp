@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fluid_solid_lanes.hpp"
 #include "sph_kernel_batch.hpp"
 
 namespace laden::coupling {
@@ -18,6 +19,8 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
   const auto nf = static_cast<std::ptrdiff_t>(fluid.owned());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t a = 0; a < nf; ++a) volume[a] = fluid.mass[a] / fluid.density[a];
+  const int lanes = sph::lane_width(0);
+  const sph::PeriodicImages images = periodic_images(domain);
   std::visit(
       [&](const auto& k) {
 #pragma omp parallel
@@ -29,9 +32,8 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
             const std::size_t first = partners.data() - pairs.fluids_of(0).data();
             const std::size_t m = partners.size();
             batch.reserve(m);
-            for (std::size_t j = 0; j < m; ++j)
-              batch.r2[j] = norm2(domain.minimum_image(fluid.position[partners[j]] - solids[i]));
-            kernel_values(k, batch.r2.data(), batch.w.data(), m);  // 0 beyond the support
+            kernel_weights(lanes, k, solids[i], fluid.position.data(), partners.data(), m, images,
+                           batch.w.data());  // 0 beyond the support
             double weight = 0.0, fraction = 0.0;
             Vec3 velocity;
             for (std::size_t j = 0; j < m; ++j) {

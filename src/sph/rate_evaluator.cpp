@@ -6,7 +6,7 @@
 #include <cmath>
 #include <span>
 
-#include "simd_pack.hpp"
+#include "pair_lanes.hpp"
 
 namespace laden::sph {
 
@@ -14,9 +14,10 @@ RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RatePar
     : kernel_(kernel), domain_(domain), parameters_(parameters) {}
 
 void RateEvaluator::PairBatch::resize(std::size_t size) {
-  for (auto* v : {&dx, &dy, &dz, &r2, &F, &viscous_F}) v->resize(size);
+  for (auto* v : {&dx, &dy, &dz, &r2, &F}) v->resize(size);
   partner.resize(size);
 }
+
 
 template <bool with_diffusion, bool with_gradient, class K>
 void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std::size_t n) {
@@ -35,24 +36,20 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   for (int t = 1; t <= threads; ++t) thread_start_[t] = std::max(thread_start_[t], thread_start_[t - 1]);
   thread_start_[threads] = n;
 
-  // Constants of the loop, made private to each thread (with the kernel): the
-  // compiler cannot prove that the stores to the rate buffers leave shared
-  // doubles alone, and would reload them (and redo 1/h) at every pair.
-  const double support2 = kernel_in.support() * kernel_in.support();
-  const double nu = parameters_.kinematic_viscosity;
+  PairLoopContext shared;
+  shared.start = start.data();
+  shared.partner = list.partner_indices().data();
+  shared.in = inputs_.data();
   const double h = kernel_in.h;
-  const double delta2 = parameters_.delta_ratio * parameters_.delta_ratio * h * h;
-  const double r_floor = 1e-9 * h;  // below it 1/r is unused (the kernels' inner piece)
-  bool periodic[3];
-  double length[3];
+  shared.support2 = kernel_in.support() * kernel_in.support();
+  shared.nu = parameters_.kinematic_viscosity;
+  shared.delta2 = parameters_.delta_ratio * parameters_.delta_ratio * h * h;
+  shared.r_floor = 1e-9 * h;
   for (int axis = 0; axis < 3; ++axis) {
-    periodic[axis] = domain_.periodic[axis];
-    length[axis] = domain_.hi[axis] - domain_.lo[axis];
+    shared.periodic[axis] = domain_.periodic[axis];
+    shared.length[axis] = domain_.hi[axis] - domain_.lo[axis];
+    shared.any_periodic = shared.any_periodic || domain_.periodic[axis];
   }
-  using Pack = DoublePack;
-  const bool any_periodic = periodic[0] || periodic[1] || periodic[2];
-  const std::uint32_t* partner = list.partner_indices().data();
-  const PairInput* in = inputs_.data();
   const double c = parameters_.eos.sound_speed;
   // The hydrostatic part of the density difference, rho0 g . r_ab / c^2, only
   // along axes that are not periodic: along a periodic axis the body force
@@ -61,13 +58,14 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   Vec3 hydrostatic = parameters_.eos.reference_density / (c * c) * parameters_.gravity;
   for (int axis = 0; axis < 3; ++axis)
     if (domain_.periodic[axis]) hydrostatic[axis] = 0.0;
-  const DensityDiffusion diffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
-  const ArtificialViscosity artificial{parameters_.artificial_viscosity * c * h, 0.01 * h * h};
+  shared.diffusion = DensityDiffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
+  shared.artificial = ArtificialViscosity{parameters_.artificial_viscosity * c * h, 0.01 * h * h};
+  shared.wall_index = wall_index_.data();
   thread_batches_.resize(threads);
+  const int lanes = lane_width(parameters_.lanes);
 
-#pragma omp parallel num_threads(threads) firstprivate(support2, nu, delta2, r_floor, any_periodic, periodic, length, diffusion, artificial)
+#pragma omp parallel num_threads(threads)
   {
-    const K kernel = kernel_in;  // in the region: not reached through a pointer to shared data
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     // A smaller team than asked for: the last thread takes the remainder.
@@ -76,90 +74,28 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
     auto& rates_buffer = thread_rates_[t];
     rates_buffer.resize(n);
     std::fill(rates_buffer.begin() + static_cast<std::ptrdiff_t>(lo), rates_buffer.end(), PairRate{});
-    PairRate* rates = rates_buffer.data();
     auto& gradients_buffer = thread_gradients_[t];
     if constexpr (with_gradient) gradients_buffer.assign(list.wall_particles().size(), GradientSums{});
-    GradientSums* gradients = gradients_buffer.data();
-    const std::int32_t* wall_index = wall_index_.data();
     std::uint32_t most = 0;
     for (std::size_t a = lo; a < hi; ++a) most = std::max(most, start[a + 1] - start[a]);
     PairBatch& batch = thread_batches_[t];
-    batch.resize(most + Pack::width);
-    std::uint32_t* batch_partner = batch.partner.data();
-    double* bx = batch.dx.data();
-    double* by = batch.dy.data();
-    double* bz = batch.dz.data();
-    double* br2 = batch.r2.data();
-    double* bF = batch.F.data();
-    double* bviscous = batch.viscous_F.data();
-    for (std::size_t a = lo; a < hi; ++a) {
-      const PairInput pa = in[a];
-      // 1. The partners inside the support, kept without a branch.
-      std::size_t m = 0;
-      const std::uint32_t end = start[a + 1];  // the batch's stores could alias start[a + 1]
-      for (std::uint32_t k = start[a]; k < end; ++k) {
-        const std::uint32_t b = partner[k];
-        Vec3 d = pa.position - in[b].position;
-        if (any_periodic)
-          for (int axis = 0; axis < 3; ++axis) {
-            if (!periodic[axis]) continue;
-            if (d[axis] > 0.5 * length[axis]) d[axis] -= length[axis];
-            else if (d[axis] < -0.5 * length[axis]) d[axis] += length[axis];
-          }
-        const double r2 = norm2(d);
-        batch_partner[m] = b;
-        bx[m] = d.x;
-        by[m] = d.y;
-        bz[m] = d.z;
-        br2[m] = r2;
-        m += r2 < support2 ? 1 : 0;
-      }
-      // 2. Kernel factors, DoublePack::width pairs at a time (the batch is
-      // padded with pairs at the edge of the support): one square root and one
-      // division per pair, 1/(r (r^2 + delta^2)) giving both 1/r and
-      // r^2/(r^2 + delta^2).
-      for (std::size_t j = m; j % Pack::width != 0; ++j) br2[j] = support2;
-      for (std::size_t j = 0; j < m; j += Pack::width) {
-        const Pack r2 = Pack::load(br2 + j);
-        const Pack r = pack_sqrt(r2);
-        const Pack r_safe = pack_max(r, r_floor);
-        const Pack denominator = r2 + delta2;
-        const Pack inverse = Pack(1.0) / (r_safe * denominator);
-        const Pack F = kernel.gradient_over_r(r, denominator * inverse);
-        F.store(bF + j);
-        (F * (r2 * r_safe * inverse)).store(bviscous + j);
-      }
-      // 3. The pair terms, to a and to each partner.
-      PairRate rate_a = rates[a];
-      [[maybe_unused]] const std::int32_t qa = with_gradient ? wall_index[a] : -1;
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::uint32_t b = batch_partner[j];
-        const PairInput& pb = in[b];
-        const Vec3 d{bx[j], by[j], bz[j]};
-        const double F = bF[j];
-        add_pair<with_diffusion>(pa, pb, d, F, bviscous[j], nu, diffusion, artificial, rate_a, rates[b]);
-        if constexpr (with_gradient) {
-          const std::int32_t qb = wall_index[b];
-          if (qa >= 0 || qb >= 0) {
-            // Randles & Libersky: G = sum V_b (p_b - p_a) grad_a W, M = sum V_b (r_b - r_a) (x) grad_a W.
-            const double rho_b = pb.superficial_density(), rho_a = pa.superficial_density();
-            const double p_diff = pb.pressure_over_density2 * rho_b * rho_b - pa.pressure_over_density2 * rho_a * rho_a;
-            const double dd[6] = {d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
-            // The pair adds to the wall-gradient sums of each side that is near a wall,
-            // weighted by the other side's volume V = m / rho.
-            const auto accumulate = [&](auto& g, double w) {
-              g.G[0] -= w * p_diff * d.x;
-              g.G[1] -= w * p_diff * d.y;
-              g.G[2] -= w * p_diff * d.z;
-              for (int e = 0; e < 6; ++e) g.M[e] += w * dd[e];
-            };
-            if (qa >= 0) accumulate(gradients[qa], -pb.mass * pb.inverse_density * F);
-            if (qb >= 0) accumulate(gradients[qb], -pa.mass * pa.inverse_density * F);
-          }
-        }
-      }
-      rates[a] = rate_a;
-    }
+    batch.resize(most + 16);  // padding to a whole pack, and a pack of slack
+    PairLoopContext context = shared;
+    context.gradients = gradients_buffer.data();
+    context.rates = rates_buffer.data();
+    context.batch_partner = batch.partner.data();
+    context.batch_dx = batch.dx.data();
+    context.batch_dy = batch.dy.data();
+    context.batch_dz = batch.dz.data();
+    context.batch_r2 = batch.r2.data();
+    context.batch_F = batch.F.data();
+    const K kernel = kernel_in;  // in the region: not reached through a pointer to shared data
+    if (lanes == 8)
+      lanes8::particle_range<with_diffusion, with_gradient>(kernel, context, lo, hi);
+    else if (lanes == 4)
+      lanes4::particle_range<with_diffusion, with_gradient>(kernel, context, lo, hi);
+    else
+      lanes2::particle_range<with_diffusion, with_gradient>(kernel, context, lo, hi);
 #pragma omp barrier
     // Add the other threads' buffers to thread 0's, in thread order, each
     // thread reducing its own slice of particles.

@@ -2,9 +2,9 @@
 // D rho/Dt and D u/Dt from the fluid pairs (pair_terms.hpp), the wall ghosts
 // (ghost_lattice.hpp), the body force and the external force per particle.
 // For each particle the loop gathers the partners inside the support into a
-// batch (no branch per pair), computes the kernel factors of the batch (one
-// square root and one division per pair, no aliasing with the rate buffers),
-// then adds the pair terms to both particles.
+// batch (no branch per pair), then evaluates the kernel factors and the pair
+// terms a pack of pairs at a time and adds them to both particles
+// (pair_lanes.hpp).
 // Threads split the half pair list into blocks of equal pair count; each
 // thread accumulates into its own buffer and the buffers are added in thread
 // order, so results are deterministic for a given thread count.
@@ -17,6 +17,7 @@
 #include "ghost_lattice.hpp"
 #include "kernel.hpp"
 #include "neighbour_list.hpp"
+#include "pair_loop_context.hpp"
 #include "pair_terms.hpp"
 
 namespace laden::sph {
@@ -30,6 +31,7 @@ struct RateParameters {
   double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
   double artificial_viscosity = 0.0;  // alpha of Monaghan's artificial viscosity (pair_terms.hpp); 0: off
   bool tangential_pressure_gradient = true;  // ghost pressure follows the fluid's gradient along the wall
+  int lanes = 0;  // SIMD lanes of the pair loop (pair_lanes.hpp): 0 the widest the processor runs, else 2, 4 or 8
 };
 
 class RateEvaluator {
@@ -42,16 +44,10 @@ class RateEvaluator {
   const Kernel& kernel() const { return kernel_; }
 
  private:
-  // Sums of the renormalised pressure gradient at a wall particle (wall_loop).
-  struct GradientSums {
-    double G[3];
-    double M[6];
-  };
-
   // One thread's partners of the current particle that lie inside the support.
   struct PairBatch {
     std::vector<std::uint32_t> partner;
-    std::vector<double> dx, dy, dz, r2, F, viscous_F;
+    std::vector<double> dx, dy, dz, r2, F;
     void resize(std::size_t size);
   };
 

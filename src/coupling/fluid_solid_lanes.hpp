@@ -1,0 +1,58 @@
+// Kernel weights W_ai of one point's fluid-solid partners in SIMD lanes, for
+// the loops of the SPH coupling (eq:fluid-fraction, the sampling of the
+// fluid at the solids): distance under the minimum image, square root and
+// kernel, eight, four or two pairs at a time (AVX-512, AVX2 or SSE2: the
+// builds of sph/pair_lanes.hpp).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "domain.hpp"
+#include "pair_lanes.hpp"
+#include "vec3.hpp"
+
+#define LADEN_SPH_LANES_WIDTH 2
+#define LADEN_SPH_LANES_NAMESPACE lanes2
+#include "fluid_solid_lanes_body.hpp"
+#undef LADEN_SPH_LANES_WIDTH
+#undef LADEN_SPH_LANES_NAMESPACE
+
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#define LADEN_SPH_LANES_WIDTH 4
+#define LADEN_SPH_LANES_NAMESPACE lanes4
+#include "fluid_solid_lanes_body.hpp"
+#undef LADEN_SPH_LANES_WIDTH
+#undef LADEN_SPH_LANES_NAMESPACE
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512dq,avx2,fma")
+#define LADEN_SPH_LANES_WIDTH 8
+#define LADEN_SPH_LANES_NAMESPACE lanes8
+#include "fluid_solid_lanes_body.hpp"
+#undef LADEN_SPH_LANES_WIDTH
+#undef LADEN_SPH_LANES_NAMESPACE
+#pragma GCC pop_options
+
+namespace laden::coupling {
+
+inline sph::PeriodicImages periodic_images(const Domain& domain) {
+  sph::PeriodicImages images;
+  for (int axis = 0; axis < 3; ++axis) images.set(axis, domain.periodic[axis], domain.hi[axis] - domain.lo[axis]);
+  return images;
+}
+
+// In the build of `lanes` lanes (sph::lane_width).
+template <class K>
+void kernel_weights(int lanes, const K& kernel, const Vec3& x, const Vec3* points, const std::uint32_t* index,
+                    std::size_t m, const sph::PeriodicImages& images, double* w) {
+  if (lanes == 8)
+    lanes8::kernel_weights(kernel, x, points, index, m, images, w);
+  else if (lanes == 4)
+    lanes4::kernel_weights(kernel, x, points, index, m, images, w);
+  else
+    lanes2::kernel_weights(kernel, x, points, index, m, images, w);
+}
+
+}  // namespace laden::coupling
