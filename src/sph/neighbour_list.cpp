@@ -13,6 +13,7 @@ NeighbourList::NeighbourList(const Domain& domain, double support, double skin)
 
 void NeighbourList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls) {
   const std::size_t n = positions.size();
+  ++version_;
   reference_.assign(positions.begin(), positions.end());
   CellList cells(domain_, reach());
   cells.build(reference_);

@@ -43,6 +43,8 @@ class NeighbourList {
   std::size_t pair_count() const { return partner_.size(); }
   double reach() const { return support_ + skin_; }
   double skin() const { return skin_; }
+  // Counts the builds: a changed value means a changed list.
+  std::uint64_t version() const { return version_; }
 
  private:
   Domain domain_;
@@ -52,6 +54,7 @@ class NeighbourList {
   std::vector<std::uint32_t> partner_;
   std::vector<WallContact> contacts_;
   std::vector<std::uint32_t> wall_particles_, contact_start_;
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace laden::sph

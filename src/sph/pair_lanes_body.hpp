@@ -343,6 +343,7 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
     // 3. Wall-gradient sums, where either side of a pair is near a wall; the
     // pair adds to the sums of that side, weighted by the other side's volume.
     if constexpr (with_gradient) {
+      if (!c.near_wall[a]) continue;
       const std::int32_t qa = c.wall_index[a];
       const double rho_a = pa.superficial_density();
       for (std::size_t j = 0; j < m; ++j) {

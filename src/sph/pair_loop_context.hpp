@@ -34,8 +34,10 @@ struct PairLoopContext {
   double length[3] = {0.0, 0.0, 0.0};
   DensityDiffusion diffusion;
   ArtificialViscosity artificial;
-  // The wall-gradient sums: wall_index[a] is a's row in gradients, or -1.
+  // The wall-gradient sums: wall_index[a] is a's row in gradients, or -1;
+  // near_wall[a] is 1 when a or one of its listed partners has a row.
   const std::int32_t* wall_index = nullptr;
+  const std::uint8_t* near_wall = nullptr;
   GradientSums* gradients = nullptr;
   // This thread's rate buffer (every particle) and scratch batch, sized for
   // the most partners of one particle plus one pack.

@@ -61,6 +61,7 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   shared.diffusion = DensityDiffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
   shared.artificial = ArtificialViscosity{parameters_.artificial_viscosity * c * h, 0.01 * h * h};
   shared.wall_index = wall_index_.data();
+  shared.near_wall = near_wall_.data();
   thread_batches_.resize(threads);
   const int lanes = lane_width(parameters_.lanes);
 
@@ -191,10 +192,21 @@ void RateEvaluator::evaluate(FluidParticles& p, const NeighbourList& list, const
     inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho / eps, eps};
   }
   const bool gradient = parameters_.tangential_pressure_gradient && !list.wall_particles().empty();
-  if (gradient) {
+  if (gradient && near_wall_version_ != list.version()) {
+    // Both depend on the list only.
     wall_index_.assign(n, -1);
     for (std::size_t q = 0; q < list.wall_particles().size(); ++q)
       wall_index_[list.wall_particles()[q]] = static_cast<std::int32_t>(q);
+    near_wall_.assign(n, 0);
+    const auto& start = list.starts();
+    const auto& partner = list.partner_indices();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      bool near = wall_index_[a] >= 0;
+      for (std::uint32_t k = start[a]; k < start[a + 1] && !near; ++k) near = wall_index_[partner[k]] >= 0;
+      near_wall_[a] = near ? 1 : 0;
+    }
+    near_wall_version_ = list.version();
   }
   thread_gradients_.resize(omp_get_max_threads());
   std::visit(

@@ -63,6 +63,8 @@ class RateEvaluator {
   std::vector<std::vector<PairRate>> thread_rates_;  // [0] is the result
   std::vector<std::size_t> thread_start_;
   std::vector<std::int32_t> wall_index_;  // index among the wall particles, or -1
+  std::vector<std::uint8_t> near_wall_;   // a or a listed partner has a wall index
+  std::uint64_t near_wall_version_ = 0;   // the list version near_wall_ was made for
   std::vector<std::vector<GradientSums>> thread_gradients_;  // [0] is the result
   std::vector<PairBatch> thread_batches_;
 };
