@@ -11,6 +11,14 @@
 #include "pair_lanes.hpp"
 #include "vec3.hpp"
 
+namespace laden::coupling {
+// The sums of the sampling at one solid (sample_sums).
+struct SampleSums {
+  double weight = 0.0, fraction = 0.0;
+  Vec3 velocity;
+};
+}  // namespace laden::coupling
+
 #define LADEN_SPH_LANES_WIDTH 2
 #define LADEN_SPH_LANES_NAMESPACE lanes2
 #include "fluid_solid_lanes_body.hpp"
@@ -53,6 +61,16 @@ void kernel_weights(int lanes, const K& kernel, const Vec3& x, const Vec3* point
     lanes4::kernel_weights(kernel, x, points, index, m, images, w);
   else
     lanes2::kernel_weights(kernel, x, points, index, m, images, w);
+}
+
+// In the build of `lanes` lanes.
+template <class K>
+SampleSums sample_sums(int lanes, const K& kernel, const Vec3& x, const Vec3* points, const std::uint32_t* index,
+                       std::size_t m, const sph::PeriodicImages& images, const double* volume, const double* eps,
+                       const Vec3* velocity, double* stored) {
+  if (lanes == 8) return lanes8::sample_sums(kernel, x, points, index, m, images, volume, eps, velocity, stored);
+  if (lanes == 4) return lanes4::sample_sums(kernel, x, points, index, m, images, volume, eps, velocity, stored);
+  return lanes2::sample_sums(kernel, x, points, index, m, images, volume, eps, velocity, stored);
 }
 
 }  // namespace laden::coupling

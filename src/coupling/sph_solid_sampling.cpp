@@ -12,7 +12,7 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
                             std::vector<SolidSample>& samples, std::vector<double>* pair_weights) {
   const auto n = static_cast<std::ptrdiff_t>(solids.size());
   samples.resize(solids.size());
-  if (pair_weights) pair_weights->assign(pairs.pair_count(), 0.0);
+  if (pair_weights) pair_weights->resize(pairs.pair_count());  // every entry is written
   double* stored = pair_weights ? pair_weights->data() : nullptr;
   // V_a = m_a / rho_bar_a once per fluid particle, not once per pair.
   std::vector<double> volume(fluid.owned());
@@ -31,20 +31,11 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
             const auto partners = pairs.fluids_of(i);
             const std::size_t first = partners.data() - pairs.fluids_of(0).data();
             const std::size_t m = partners.size();
-            batch.reserve(m);
-            kernel_weights(lanes, k, solids[i], fluid.position.data(), partners.data(), m, images,
-                           batch.w.data());  // 0 beyond the support
-            double weight = 0.0, fraction = 0.0;
-            Vec3 velocity;
-            for (std::size_t j = 0; j < m; ++j) {
-              if (batch.w[j] == 0.0) continue;
-              const std::uint32_t a = partners[j];
-              const double w = volume[a] * batch.w[j];
-              if (stored) stored[first + j] = w;
-              weight += w;
-              fraction += w * eps[a];
-              velocity += w * fluid.velocity[a];
-            }
+            double* weights = stored ? stored + first : (batch.reserve(m), batch.w.data());
+            const SampleSums sums = sample_sums(lanes, k, solids[i], fluid.position.data(), partners.data(), m,
+                                                images, volume.data(), eps.data(), fluid.velocity.data(), weights);
+            const double weight = sums.weight, fraction = sums.fraction;
+            const Vec3 velocity = sums.velocity;
             SolidSample s;
             s.weight = weight;
             if (weight > 0.0) {
