@@ -18,6 +18,7 @@
 #include <string>
 
 #include "lattice.hpp"
+#include "neighbour_list.hpp"
 #include "wcsph_solver.hpp"
 
 using namespace laden;
@@ -109,6 +110,29 @@ BENCHMARK(BM_SphWaterBox)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(10);
+
+namespace {
+
+// One build of the fluid's pair list (NeighbourList::build) for the box.
+void BM_SphNeighbourListBuild(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  WaterBox box = water_box(state.range(0));
+  const double h = 1.5 * 0.00533;
+  NeighbourList list(box.domain, 2.0 * h, box.parameters.neighbour_skin);
+  const auto walls = walls_from_domain(box.domain);
+  for (auto _ : state) list.build(box.particles.position, walls);
+  state.counters["particles"] = static_cast<double>(box.particles.size());
+  state.counters["pairs_per_particle"] = static_cast<double>(list.pair_count()) / box.particles.size();
+}
+
+}  // namespace
+
+BENCHMARK(BM_SphNeighbourListBuild)
+    ->ArgNames({"particles", "threads"})
+    ->Args({21000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 namespace {
 

@@ -38,9 +38,23 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
   solid_major_index_.clear();
   if (ns == 0 || nf == 0) return;
 
-  const double reach = support_ + skin_;
-  CellList cells(domain_, reach);
-  cells.build(solid_reference_);
+  const double reach = support_ + skin_, reach2 = reach * reach;
+  CellList cells(domain_, reach);  // checks the periodic lengths
+  // Cells of half the reach and their periodic shifts, the solids in cell
+  // order as coordinate arrays (as the fluid's NeighbourList::build).
+  CellList fine(domain_, 0.5 * reach);
+  const bool stencil = fine.cell_stencil_fits(reach);
+  if (stencil) fine.build(solid_reference_);
+  else cells.build(solid_reference_);
+  const auto order = fine.order();
+  std::vector<double> sx, sy, sz;
+  if (stencil) {
+    sx.resize(ns), sy.resize(ns), sz.resize(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      const Vec3& x = solid_reference_[order[k]];
+      sx[k] = x.x, sy[k] = x.y, sz[k] = x.z;
+    }
+  }
   // Contiguous blocks of fluid particles per thread, concatenated in order:
   // the list does not depend on the thread count.
   const int threads = omp_get_max_threads();
@@ -54,8 +68,19 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
     std::vector<std::uint32_t> near;
     for (std::size_t a = lo; a < hi; ++a) {
       near.clear();
-      cells.for_each_near(fluid_reference_[a], reach, [&](std::uint32_t i, const Vec3&, double) { near.push_back(i); });
-      std::sort(near.begin(), near.end());
+      const Vec3 xa = fluid_reference_[a];
+      if (stencil) {
+        fine.for_each_cell_near(xa, reach, [&](std::uint32_t first, std::uint32_t last, const Vec3& shift) {
+          const double px = xa.x - shift.x, py = xa.y - shift.y, pz = xa.z - shift.z;
+          for (std::uint32_t k = first; k < last; ++k) {
+            const double dx = px - sx[k], dy = py - sy[k], dz = pz - sz[k];
+            if (dx * dx + dy * dy + dz * dz < reach2) near.push_back(order[k]);
+          }
+        });
+      } else {
+        cells.for_each_near(xa, reach, [&](std::uint32_t i, const Vec3&, double) { near.push_back(i); });
+      }
+      // In cell order (deterministic: it depends on the positions only).
       count[a] = static_cast<std::uint32_t>(near.size());
       mine.insert(mine.end(), near.begin(), near.end());
     }

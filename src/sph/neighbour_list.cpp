@@ -15,8 +15,24 @@ void NeighbourList::build(std::span<const Vec3> positions, const std::vector<Wal
   const std::size_t n = positions.size();
   ++version_;
   reference_.assign(positions.begin(), positions.end());
-  CellList cells(domain_, reach());
-  cells.build(reference_);
+  CellList cells(domain_, reach());  // checks the periodic lengths
+  // Cells of half the reach: the 5 x 5 x 5 stencil covers 15.6 reach^3
+  // instead of the 27 reach^3 of 3 x 3 x 3 cells of the reach. The points in
+  // cell order as coordinate arrays, and each neighbour cell's periodic shift,
+  // so the distance loop has no minimum-image branches.
+  CellList fine(domain_, 0.5 * reach());
+  const bool stencil = fine.cell_stencil_fits(reach());
+  if (stencil) fine.build(reference_);
+  else cells.build(reference_);
+  const auto order = fine.order();
+  std::vector<double> sx, sy, sz;
+  if (stencil) {
+    sx.resize(n), sy.resize(n), sz.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3& x = reference_[order[k]];
+      sx[k] = x.x, sy[k] = x.y, sz[k] = x.z;
+    }
+  }
 
   // Each thread gathers the partners of a contiguous block of particles; the
   // blocks are then concatenated in order, so the list does not depend on the
@@ -35,10 +51,24 @@ void NeighbourList::build(std::span<const Vec3> positions, const std::vector<Wal
     std::vector<std::uint32_t> found;
     for (std::size_t a = lo; a < hi; ++a) {
       found.clear();
-      cells.for_each_near(reference_[a], reach(), [&](std::uint32_t b, const Vec3&, double r2) {
-        if (b > a && r2 < reach2) found.push_back(b);
-      });
-      std::sort(found.begin(), found.end());
+      const Vec3 xa = reference_[a];
+      if (stencil) {
+        fine.for_each_cell_near(xa, reach(), [&](std::uint32_t first, std::uint32_t last, const Vec3& shift) {
+          // A cell lists its points by ascending index: skip to those above a.
+          std::uint32_t k = first;
+          while (k < last && order[k] <= a) ++k;
+          const double px = xa.x - shift.x, py = xa.y - shift.y, pz = xa.z - shift.z;
+          for (; k < last; ++k) {
+            const double dx = px - sx[k], dy = py - sy[k], dz = pz - sz[k];
+            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back(order[k]);
+          }
+        });
+      } else {
+        cells.for_each_near(xa, reach(), [&](std::uint32_t b, const Vec3&, double r2) {
+          if (b > a && r2 < reach2) found.push_back(b);
+        });
+      }
+      // In cell order (deterministic: it depends on the positions only).
       count[a] = static_cast<std::uint32_t>(found.size());
       local.insert(local.end(), found.begin(), found.end());
     }

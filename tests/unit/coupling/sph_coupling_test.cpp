@@ -3,6 +3,8 @@
 // momentum balance of eq:f_int_S-F.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -96,8 +98,10 @@ TEST(SphSolidPairs, MatchesBruteForceUnderPeriodicImages) {
     std::vector<std::uint32_t> expected;
     for (std::size_t i = 0; i < solids.size(); ++i)
       if (norm(domain.minimum_image(fluid[a] - solids[i])) < support + skin) expected.push_back(i);
-    const auto got = pairs.solids_of(a);
-    ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected) << "fluid " << a;
+    const auto listed = pairs.solids_of(a);
+    std::vector<std::uint32_t> got(listed.begin(), listed.end());  // in cell order
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected) << "fluid " << a;
     brute += expected.size();
   }
   EXPECT_EQ(pairs.pair_count(), brute);

@@ -39,6 +39,48 @@ void compare_with_brute_force(const Domain& domain, double radius) {
   }
 }
 
+// The cell stencil of for_each_cell_near, with cells of half the radius and
+// the periodic shifts, must find the same pairs; a stencil that would visit
+// a periodic cell twice is refused.
+void compare_stencil_with_brute_force(const Domain& domain, double radius) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x(400);
+  for (auto& p : x) p = {domain.lo.x + u(rng) * domain.length().x, domain.lo.y + u(rng) * domain.length().y,
+                         domain.lo.z + u(rng) * domain.length().z};
+  CellList cells(domain, 0.5 * radius);
+  cells.build(x);
+  ASSERT_TRUE(cells.cell_stencil_fits(radius));
+  const auto order = cells.order();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> found;
+    const bool visited = cells.for_each_cell_near(x[i], radius, [&](std::uint32_t first, std::uint32_t last, const Vec3& shift) {
+      for (std::uint32_t k = first; k < last; ++k)
+        if (norm2(x[i] - (x[order[k]] + shift)) < radius * radius) found.push_back(order[k]);
+    });
+    ASSERT_TRUE(visited);
+    std::vector<std::uint32_t> expected;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (norm2(domain.minimum_image(x[i] - x[j])) < radius * radius) expected.push_back(static_cast<std::uint32_t>(j));
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, expected) << "point " << i;
+  }
+}
+
+TEST(CellList, CellStencilMatchesBruteForce) {
+  compare_stencil_with_brute_force(box(false), 0.12);
+  compare_stencil_with_brute_force(box(true), 0.12);
+}
+
+TEST(CellList, CellStencilRefusesTooFewPeriodicCells) {
+  CellList cells(box(true), 0.2);  // 5 cells along x: a stencil of 2 cells each way fits, 3 do not
+  EXPECT_TRUE(cells.cell_stencil_fits(0.39));
+  EXPECT_FALSE(cells.cell_stencil_fits(0.41));
+  std::vector<Vec3> x{{0.5, 0.3, 0.25}};
+  cells.build(x);
+  EXPECT_FALSE(cells.for_each_cell_near(x[0], 0.41, [](std::uint32_t, std::uint32_t, const Vec3&) { FAIL(); }));
+}
+
 TEST(CellList, MatchesBruteForceInABox) { compare_with_brute_force(box(false), 0.12); }
 TEST(CellList, MatchesBruteForceAcrossPeriodicSides) { compare_with_brute_force(box(true), 0.12); }
 TEST(CellList, MatchesBruteForceWithFewPeriodicCells) { compare_with_brute_force(box(true), 0.4); }
