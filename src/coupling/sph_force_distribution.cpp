@@ -1,5 +1,7 @@
 #include "sph_force_distribution.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "fluid_solid_lanes.hpp"
@@ -18,39 +20,60 @@ std::vector<Vec3> force_per_weight(std::span<const SolidSample> samples, std::sp
   return scale;
 }
 
+// Solid-major, as the weights are stored: each thread takes a block of
+// solids and adds -w_ai F_int,i / S_i to its own force buffer, the buffers
+// are added in thread order (deterministic for a given thread count; both
+// versions below sum in the same order, so they agree bit for bit).
+// weights_of(i, w) fills w[j] = V_a W_ai for the solid's fluid partners.
+template <class WeightsOf>
+void distribute_solid_major(std::size_t fluid_count, std::span<const SolidSample> samples,
+                            std::span<const Vec3> interaction, const FluidSolidPairs& pairs, WeightsOf&& weights_of,
+                            std::vector<Vec3>& force) {
+  const std::vector<Vec3> scale = force_per_weight(samples, interaction);
+  const std::size_t ns = samples.size();
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<Vec3>> buffers(threads);
+  force.assign(fluid_count, Vec3{});
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    std::vector<Vec3>& mine = t == 0 ? force : buffers[t];
+    if (t != 0) mine.assign(fluid_count, Vec3{});
+    KernelBatch batch;
+    for (std::size_t i = ns * t / nt; i < ns * (t + 1) / nt; ++i) {
+      if (!(samples[i].weight > 0.0)) continue;
+      const auto partners = pairs.fluids_of(i);
+      const double* w = weights_of(i, batch);
+      const Vec3 s = scale[i];
+      for (std::size_t j = 0; j < partners.size(); ++j) mine[partners[j]] -= w[j] * s;  // 0 beyond the support
+    }
+#pragma omp barrier
+    for (int u = 1; u < nt; ++u)
+      for (std::size_t a = fluid_count * t / nt; a < fluid_count * (t + 1) / nt; ++a) force[a] += buffers[u][a];
+  }
+}
+
 }  // namespace
 
 void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
                          std::span<const Vec3> solids, std::span<const SolidSample> samples,
                          std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
-  const auto n = static_cast<std::ptrdiff_t>(fluid.owned());
-  force.assign(fluid.owned(), Vec3{});
-  const std::vector<Vec3> scale = force_per_weight(samples, interaction);
   const int lanes = sph::lane_width(0);
   const sph::PeriodicImages images = periodic_images(domain);
+  std::vector<double> volume(fluid.owned());
+  for (std::size_t a = 0; a < fluid.owned(); ++a) volume[a] = fluid.mass[a] / fluid.density[a];
   std::visit(
       [&](const auto& k) {
-#pragma omp parallel
-        {
-          KernelBatch batch;
-#pragma omp for schedule(dynamic, 256)
-          for (std::ptrdiff_t a = 0; a < n; ++a) {
-            const auto partners = pairs.solids_of(a);
-            if (partners.empty()) continue;
-            const std::size_t m = partners.size();
-            batch.reserve(m);
-            // W as the sampling evaluates it, bit for bit (0 beyond the support).
-            kernel_weights(lanes, k, fluid.position[a], solids.data(), partners.data(), m, images, batch.w.data());
-            const double volume = fluid.mass[a] / fluid.density[a];
-            Vec3 f;
-            for (std::size_t j = 0; j < m; ++j) {
-              const std::uint32_t i = partners[j];
-              if (!(samples[i].weight > 0.0) || batch.w[j] == 0.0) continue;
-              f -= (volume * batch.w[j]) * scale[i];
-            }
-            force[a] = f;
-          }
-        }
+        // W as the sampling evaluates it, bit for bit.
+        const auto weights_of = [&](std::size_t i, KernelBatch& batch) {
+          const auto partners = pairs.fluids_of(i);
+          batch.reserve(partners.size());
+          kernel_weights(lanes, k, solids[i], fluid.position.data(), partners.data(), partners.size(), images,
+                         batch.w.data());
+          for (std::size_t j = 0; j < partners.size(); ++j) batch.w[j] = volume[partners[j]] * batch.w[j];
+          return static_cast<const double*>(batch.w.data());
+        };
+        distribute_solid_major(fluid.owned(), samples, interaction, pairs, weights_of, force);
       },
       kernel);
 }
@@ -58,21 +81,11 @@ void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const 
 void distribute_to_fluid(std::size_t fluid_count, std::span<const double> pair_weights,
                          std::span<const SolidSample> samples, std::span<const Vec3> interaction,
                          const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
-  const auto n = static_cast<std::ptrdiff_t>(fluid_count);
-  force.assign(fluid_count, Vec3{});
-  const std::vector<Vec3> scale = force_per_weight(samples, interaction);
-  const double* weight = pair_weights.data();
-  const Vec3* per_weight = scale.data();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::ptrdiff_t a = 0; a < n; ++a) {
-    const auto partners = pairs.solids_of(a);
-    const auto slots = pairs.solid_major_index_of(a);
-    Vec3 f;
-    for (std::size_t j = 0; j < partners.size(); ++j) {
-      f -= weight[slots[j]] * per_weight[partners[j]];  // 0 outside the support
-    }
-    force[a] = f;
-  }
+  const double* first = pair_weights.data();
+  const auto weights_of = [&](std::size_t i, KernelBatch&) {
+    return first + (pairs.fluids_of(i).data() - pairs.fluids_of(0).data());
+  };
+  distribute_solid_major(fluid_count, samples, interaction, pairs, weights_of, force);
 }
 
 }  // namespace laden::coupling
