@@ -13,7 +13,10 @@ function(laden_test_folder kind module)
   target_link_libraries(${target} PRIVATE laden_${module} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     LADEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LADEN_BINARY="$<TARGET_FILE:laden>")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+  # One OpenMP thread per test process (a test that needs more sets them):
+  # ctest -j runs several at once, and OpenMP threads that spin at barriers
+  # while another process holds the cores make a run many times slower.
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 foreach(module core spatial io dem sph fvm coupling run)
@@ -28,5 +31,5 @@ foreach(script ${cli_tests})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:laden> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()

@@ -8,7 +8,7 @@ namespace laden::sph::LADEN_SPH_LANES_NAMESPACE {
 
 [[gnu::always_inline]] inline Pack pack_sqrt(Pack x) {
 #if LADEN_SPH_LANES_WIDTH == 8
-  return Pack((Real)_mm512_sqrt_pd((__m512d)x.v));
+  return Pack((Real)_mm512_mask_sqrt_pd((__m512d)x.v, 0xff, (__m512d)x.v));  // _mm512_sqrt_pd: a false -Wmaybe-uninitialized in GCC 12
 #elif LADEN_SPH_LANES_WIDTH == 4
   return Pack((Real)_mm256_sqrt_pd((__m256d)x.v));
 #else
