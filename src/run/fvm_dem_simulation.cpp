@@ -149,6 +149,8 @@ class FvmDemSimulation final : public Simulation, private CoupledProbe {
     return {{"fluid", file}, write_dem_frame(out, frame, *dem_)};
   }
 
+  bool done() const override { return analysis_ && analysis_->done(); }
+
   void observe(io::OutputDir& out) override {
     if (analysis_) analysis_->observe(*this, out);
     if (time_ <= settings_.release_time) return;

@@ -83,7 +83,7 @@ class RunLoop {
     bool frame_now = false;
     const double end = sim_.end_time();
     try {
-      while (sim_.time() < end - 1e-12 * end) {
+      while (sim_.time() < end - 1e-12 * end && !sim_.done()) {
         sim_.advance();
         if (!std::isfinite(sim_.time()))
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));

@@ -38,6 +38,9 @@ class Simulation {
   virtual std::vector<double> series_values() const = 0;
   // Writes one VTK frame; the runner keeps the .pvd collections.
   virtual std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) = 0;
+  // True when the case has what it needs before end_time (a case analysis
+  // may say so): the runner then ends the run as at end_time.
+  virtual bool done() const { return false; }
   // Called after every step, for case analyses that sample at set times.
   virtual void observe(io::OutputDir&) {}
   virtual void save(io::CheckpointWriter& out) const = 0;

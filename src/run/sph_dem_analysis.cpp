@@ -15,6 +15,9 @@ void declare_coupled_analysis_keys(Schema& s) {
   s.real("coupling.analysis.bottom_clearance", 0.02,
          "the averaging window ends when the lowest sphere surface comes this close to the bottom wall, m")
       .non_negative();
+  s.boolean("coupling.analysis.end_at_clearance", false,
+            "single_particle: end the run when the sphere's lowest point reaches the bottom clearance (the "
+            "averaging window ends there anyway)");
   s.real("coupling.analysis.steady_after", 1.0,
          "porous_block_settling: the averaging window starts this long after release, s")
       .non_negative();

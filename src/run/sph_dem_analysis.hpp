@@ -56,6 +56,8 @@ class CoupledAnalysis {
   // After every step.
   virtual void observe(const CoupledProbe&, io::OutputDir&) {}
   virtual void finish(const CoupledProbe& probe, io::OutputDir& out, nlohmann::json& results) = 0;
+  // The analysis has all it needs: the run may end before case.end_time.
+  virtual bool done() const { return false; }
   // The analysis compares with a run without solids (porous_block_settling).
   virtual bool wants_fluid_only_reference() const { return false; }
   virtual void save(io::CheckpointWriter&) const {}

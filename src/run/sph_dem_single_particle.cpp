@@ -20,7 +20,8 @@ class SingleParticleAnalysis final : public CoupledAnalysis {
  public:
   SingleParticleAnalysis(const Config& config, const Domain& domain)
       : steady_fraction_(config.real("coupling.analysis.steady_fraction")),
-        clearance_(config.real("coupling.analysis.bottom_clearance")) {
+        clearance_(config.real("coupling.analysis.bottom_clearance")),
+        end_at_clearance_(config.boolean("coupling.analysis.end_at_clearance")) {
     const int n = static_cast<int>(config.tables("solids.spheres").size() + config.tables("solids.blocks").size());
     if (n != 1 || !config.tables("solids.blocks").empty())
       config.fail("solids.spheres", "exactly one [[solids.spheres]] entry for the single_particle analysis");
@@ -76,6 +77,8 @@ class SingleParticleAnalysis final : public CoupledAnalysis {
     results["reached_clearance"] = end < time_.size();
   }
 
+  bool done() const override { return end_at_clearance_ && !height_.empty() && height_.back() < clearance_; }
+
   void save(io::CheckpointWriter& out) const override {
     out.array(time_), out.array(speed_), out.array(eps_), out.array(height_);
   }
@@ -85,6 +88,7 @@ class SingleParticleAnalysis final : public CoupledAnalysis {
 
  private:
   double steady_fraction_, clearance_;
+  bool end_at_clearance_;
   int axis_ = 2;
   double down_ = -1.0, bottom_ = 0.0;
   std::vector<double> time_, speed_, eps_, height_;
