@@ -1,6 +1,7 @@
-// A driver for full-size runs of the coupled cases, disabled in ctest:
-//   LADEN_CASE=cases/paper/porous_block_settling.toml LADEN_OUT=out/x \
-//   LADEN_SET="coupling.mode=one-way;solids.diameter=0.002" \
+// A driver for full-size runs of the coupled cases, disabled in ctest (one
+// command line):
+//   LADEN_CASE=cases/paper/porous_block_settling.toml LADEN_OUT=out/x
+//   LADEN_SET="coupling.mode=one-way;solids.diameter=0.002"
 //   validation_run --gtest_also_run_disabled_tests --gtest_filter='*Driver*'
 #include <gtest/gtest.h>
 
