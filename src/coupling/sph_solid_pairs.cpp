@@ -47,14 +47,8 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
   if (stencil) fine.build(solid_reference_);
   else cells.build(solid_reference_);
   const auto order = fine.order();
-  std::vector<double> sx, sy, sz;
-  if (stencil) {
-    sx.resize(ns), sy.resize(ns), sz.resize(ns);
-    for (std::size_t k = 0; k < ns; ++k) {
-      const Vec3& x = solid_reference_[order[k]];
-      sx[k] = x.x, sy[k] = x.y, sz[k] = x.z;
-    }
-  }
+  const CellList::OrderedCoordinates sorted = stencil ? fine.ordered_coordinates() : CellList::OrderedCoordinates{};
+  const double *sx = sorted.x.data(), *sy = sorted.y.data(), *sz = sorted.z.data();
   // Contiguous blocks of fluid particles per thread, concatenated in order:
   // the list does not depend on the thread count.
   const int threads = omp_get_max_threads();

@@ -49,6 +49,17 @@ std::size_t CellList::cell_of(const Vec3& x) const {
   return (static_cast<std::size_t>(c[2]) * count_[1] + c[1]) * count_[0] + c[0];
 }
 
+CellList::OrderedCoordinates CellList::ordered_coordinates() const {
+  OrderedCoordinates c;
+  const std::size_t n = order_.size();
+  c.x.resize(n), c.y.resize(n), c.z.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& p = points_[order_[k]];
+    c.x[k] = p.x, c.y[k] = p.y, c.z[k] = p.z;
+  }
+  return c;
+}
+
 void CellList::build(std::span<const Vec3> points) {
   points_ = points;
   const std::size_t cells = static_cast<std::size_t>(count_[0]) * count_[1] * count_[2];

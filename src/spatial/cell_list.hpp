@@ -109,6 +109,11 @@ class CellList {
   std::array<int, 3> counts() const { return {count_[0], count_[1], count_[2]}; }
   // Points in cell order: iterating this gives memory-local traversal.
   std::span<const std::uint32_t> order() const { return order_; }
+  // The binned points' coordinates in cell order: x[k] is that of order()[k].
+  struct OrderedCoordinates {
+    std::vector<double> x, y, z;
+  };
+  OrderedCoordinates ordered_coordinates() const;
   std::size_t cell_of(const Vec3& x) const;
 
  private:

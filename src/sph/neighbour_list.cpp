@@ -25,14 +25,8 @@ void NeighbourList::build(std::span<const Vec3> positions, const std::vector<Wal
   if (stencil) fine.build(reference_);
   else cells.build(reference_);
   const auto order = fine.order();
-  std::vector<double> sx, sy, sz;
-  if (stencil) {
-    sx.resize(n), sy.resize(n), sz.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vec3& x = reference_[order[k]];
-      sx[k] = x.x, sy[k] = x.y, sz[k] = x.z;
-    }
-  }
+  const CellList::OrderedCoordinates sorted = stencil ? fine.ordered_coordinates() : CellList::OrderedCoordinates{};
+  const double *sx = sorted.x.data(), *sy = sorted.y.data(), *sz = sorted.z.data();
 
   // Each thread gathers the partners of a contiguous block of particles; the
   // blocks are then concatenated in order, so the list does not depend on the

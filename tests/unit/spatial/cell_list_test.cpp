@@ -16,13 +16,19 @@ Domain box(bool periodic_x) {
   return d;
 }
 
-// The cell list must find exactly the pairs a brute-force search finds.
-void compare_with_brute_force(const Domain& domain, double radius) {
-  std::mt19937 rng(7);
+// 400 points uniformly in the domain.
+std::vector<Vec3> random_points(const Domain& domain, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec3> x(400);
   for (auto& p : x) p = {domain.lo.x + u(rng) * domain.length().x, domain.lo.y + u(rng) * domain.length().y,
                          domain.lo.z + u(rng) * domain.length().z};
+  return x;
+}
+
+// The cell list must find exactly the pairs a brute-force search finds.
+void compare_with_brute_force(const Domain& domain, double radius) {
+  const std::vector<Vec3> x = random_points(domain, 7);
   CellList cells(domain, radius);
   cells.build(x);
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -43,11 +49,7 @@ void compare_with_brute_force(const Domain& domain, double radius) {
 // the periodic shifts, must find the same pairs; a stencil that would visit
 // a periodic cell twice is refused.
 void compare_stencil_with_brute_force(const Domain& domain, double radius) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec3> x(400);
-  for (auto& p : x) p = {domain.lo.x + u(rng) * domain.length().x, domain.lo.y + u(rng) * domain.length().y,
-                         domain.lo.z + u(rng) * domain.length().z};
+  const std::vector<Vec3> x = random_points(domain, 9);
   CellList cells(domain, 0.5 * radius);
   cells.build(x);
   ASSERT_TRUE(cells.cell_stencil_fits(radius));
