@@ -7,7 +7,7 @@
 // F(r) = (dW/dr) / r is what the pair terms need: grad_a W_ab = F(r_ab) r_ab.
 // gradient_over_r(r, inverse_r) is the same F without branches or divisions
 // (both pieces computed, one selected; 1/r given by the caller), written once
-// for double and for a DoublePack of pairs (simd_pack.hpp): the fluid pair
+// for double (simd_pack.hpp) and for the lane packs (pair_lanes_pack.hpp): the fluid pair
 // loop, where a branch per pair mispredicts and the division unit is the
 // bottleneck. inverse_r only matters where a piece divides by q, i.e. r >= h,
 // so a caller may pass any finite value for r near 0.

@@ -230,7 +230,8 @@ inline constexpr CompactionTable compaction = make_compaction_table();
 // Particles [lo, hi) of the half list: for each, (1) its partners inside the
 // support into the batch, without a branch, padded to whole packs with
 // pairs that add exactly nothing (the particle itself, d = 0); (2) per pack,
-// the kernel factors and the pair terms of pair_terms.hpp, to a (in lanes,
+// the kernel factors and the pair terms of pair_terms.hpp (eq:continuity-SPH,
+// eq:momentum-SPH, delta-SPH, artificial viscosity), to a (in lanes,
 // summed at the end) and to each partner; (3) the wall-gradient sums, pair
 // by pair, where a or the partner is near a wall.
 template <bool with_diffusion, bool with_gradient, class K>

@@ -1,5 +1,6 @@
 // The per-pair physics of weakly compressible SPH in the locally averaged
-// form, separate from the loops that visit pairs and from the threading.
+// form and the records it reads and writes; the pair loop of
+// pair_lanes_body.hpp evaluates these terms a pack of pairs at a time.
 //   eq:continuity-SPH   D rho_a / Dt  = sum_b m_b u_ab . grad_a W_ab
 //   eq:momentum-SPH     D u_a / Dt    = - sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
 //                                       + sum_b m_b nu (rho_a + rho_b)/(rho_a rho_b)
@@ -58,36 +59,5 @@ struct PairRate {
   Vec3 acceleration;
   double density_rate = 0.0;
 };
-
-// One pair: d = r_a - r_b (minimum image) inside the support. Adds to a and b.
-// F = W'(r)/r; viscous_F = F r^2 / (r^2 + delta^2) with delta = 0.1 h; nu the
-// kinematic viscosity. The pair loop computes F and viscous_F for a batch of
-// pairs first (one square root and one division per pair), then calls this.
-template <bool with_diffusion>
-inline void add_pair(const PairInput& a, const PairInput& b, const Vec3& d, double F, double viscous_F, double nu,
-                     const DensityDiffusion& diffusion, const ArtificialViscosity& artificial, PairRate& rate_a,
-                     PairRate& rate_b) {
-  const Vec3 u = a.velocity - b.velocity;
-  const double u_dot_d = dot(u, d);
-  const double u_dot_grad = F * u_dot_d;
-  rate_a.density_rate += b.mass * u_dot_grad;
-  rate_b.density_rate += a.mass * u_dot_grad;
-  if constexpr (with_diffusion) {
-    const double eps_ab = 0.5 * (a.fluid_fraction + b.fluid_fraction);
-    const double psi = diffusion.coefficient * eps_ab * F *
-                       (a.physical_density - b.physical_density - dot(diffusion.hydrostatic, d));
-    rate_a.density_rate += b.mass * b.inverse_density * psi;
-    rate_b.density_rate -= a.mass * a.inverse_density * psi;
-  }
-  double pressure = -(a.pressure_over_density2 + b.pressure_over_density2) * F;
-  if (artificial.coefficient > 0.0 && u_dot_d < 0.0) {
-    const double mean_density = 0.5 * (a.superficial_density() + b.superficial_density());
-    pressure += artificial.coefficient * u_dot_d / ((norm2(d) + artificial.eta2) * mean_density) * F;  // -Pi_ab F
-  }
-  const double viscous = nu * (a.inverse_density + b.inverse_density) * viscous_F;
-  const Vec3 s = pressure * d + viscous * u;
-  rate_a.acceleration += b.mass * s;
-  rate_b.acceleration -= a.mass * s;
-}
 
 }  // namespace laden::sph

@@ -18,7 +18,6 @@ void RateEvaluator::PairBatch::resize(std::size_t size) {
   partner.resize(size);
 }
 
-
 template <bool with_diffusion, bool with_gradient, class K>
 void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std::size_t n) {
   const int threads = omp_get_max_threads();

@@ -5,6 +5,7 @@
 
 #include "errors.hpp"
 #include "kernel.hpp"
+#include "pair_lanes.hpp"
 
 using namespace laden;
 using namespace laden::sph;
@@ -80,11 +81,10 @@ TEST(Kernels, PackedValueMatchesTheScalarValue) {
       std::visit(
           [&](const auto& k) {
             for (double r = 0.0; r < k.support() + 2e-3; r += 1.7e-4) {
-              const double pair[2] = {r, 0.5 * r};
-              double packed[2];
-              k.packed_value(DoublePack::load(pair)).store(packed);
-              for (int j = 0; j < DoublePack::width; ++j)
-                EXPECT_NEAR(packed[j], k.value(pair[j]), 1e-12 * k.value(0.0)) << name << " r = " << pair[j];
+              const lanes2::Pack pair{lanes2::Real{r, 0.5 * r}};  // the two SSE2 lanes of pair_lanes.hpp
+              const lanes2::Real packed = k.packed_value(pair).v;
+              for (int j = 0; j < lanes2::width; ++j)
+                EXPECT_NEAR(packed[j], k.value(pair.v[j]), 1e-12 * k.value(0.0)) << name << " r = " << pair.v[j];
               EXPECT_NEAR(k.packed_value(r), k.value(r), 1e-12 * k.value(0.0)) << name << " r = " << r;
             }
           },
