@@ -37,4 +37,21 @@ check_case() {  # name, case file, T, a perturbing override, extra --set argumen
 
 check_case poiseuille "$src/cases/paper/poiseuille.toml" 0.002 "fluid.gravity=[9,0,0]" --set "sph.analysis.times=[0.001]"
 [ -f "$src/cases/demo/settling_bed.toml" ] && check_case settling_bed "$src/cases/demo/settling_bed.toml" 0.02 "solids.gravity=[0,0,-9]"
+# Coupled runs: the checkpoint holds the fluid, the DEM, the coupling's fields
+# and the analysis; the restart falls after the release (two-way forces on).
+single="$src/cases/paper/single_particle.toml"
+check_case sph_dem_single "$single" 0.03 "fluid.viscosity=0.002" --set fluid.method=sph --set sph.spacing=0.008 \
+  --set sph.smoothing_length=0.012 --set sph.settling.duration=0.01 --set coupling.release_time=0.02
+check_case fvm_dem_single "$single" 0.05 "fluid.viscosity=0.002" --set fluid.method=fvm --set coupling.release_time=0.03
+# The block-settling analysis (layer fractions, level pressures, the FVM's
+# per-layer history) continues across the restart too.
+check_case fvm_dem_block "$src/cases/paper/porous_block_settling.toml" 0.04 "fluid.viscosity=0.002" --set fluid.method=fvm \
+  --set coupling.release_time=0.03 --set solids.t_damp=0.02 --set coupling.analysis.steady_after=0.01
+# SPH block settling, restarted while the fluid-only reference run still
+# advances (it is dropped at the release, 0.03 s).
+check_case sph_dem_block "$src/cases/paper/porous_block_settling.toml" 0.02 "fluid.viscosity=0.002" \
+  --set "domain.hi=[0.03731, 0.03731, 0.24]" --set "sph.fill[0].hi=[0.03731, 0.03731, 0.1834]" \
+  --set "solids.blocks[0].counts=[7, 7, 10]" --set "solids.blocks[0].origin=[0.002665, 0.002665, 0.102]" \
+  --set coupling.release_time=0.03 --set sph.settling.duration=0.01 --set solids.t_damp=0.02 \
+  --set "coupling.analysis.levels=[0.01, 0.16]" --set coupling.analysis.steady_after=0.005
 [ $failures -eq 0 ]
