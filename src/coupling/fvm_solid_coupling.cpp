@@ -72,6 +72,12 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
   coefficient_.resize(n);
   solid_velocity_.assign(solids.velocity.begin(), solids.velocity.begin() + n);
   solid_position_.assign(solids.position.begin(), solids.position.begin() + n);
+  // u_f of every cell once (the smoothed mapping reads each cell for many spheres).
+  if (sampling_ == fvm::VelocitySampling::cell) {
+    interstitial_velocity_.resize(grid_.cell_count());
+    for (std::size_t c = 0; c < grid_.cell_count(); ++c)
+      interstitial_velocity_[c] = cell_interstitial_velocity(fluid, cell_index(grid_, c));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = solids.position[i];
     const auto ijk = grid_.cell_of(x);
@@ -85,14 +91,14 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
       Vec3 u;
       kernel_->for_each_weight(x, [&](std::size_t cell, double w) {
         eps += w * fluid_fraction_[cell];
-        if (sampling_ == fvm::VelocitySampling::cell) u += w * cell_interstitial_velocity(fluid, cell_index(grid_, cell));
+        if (sampling_ == fvm::VelocitySampling::cell) u += w * interstitial_velocity_[cell];
       });
       s.fluid_fraction = eps;
       s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? u : fluid.velocity_at(x, sampling_);
     } else {
       s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
-      s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? cell_interstitial_velocity(fluid, ijk)
-                                                                  : fluid.velocity_at(x, sampling_);
+      s.fluid_velocity =
+          sampling_ == fvm::VelocitySampling::cell ? interstitial_velocity_[c] : fluid.velocity_at(x, sampling_);
     }
     const double d = 2.0 * solids.radius[i];
     interactions_[i] = interaction_force(*drag_, s, solids.velocity[i], d, solids.volume[i], physics_);

@@ -78,6 +78,7 @@ class FvmSolidCoupling {
   std::vector<double> coefficient_;         // beta_i of the last sample()
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
   std::vector<Vec3> solid_position_;        // x_i of the last sample() (smoothed mapping)
+  std::vector<Vec3> interstitial_velocity_;  // u_f of each cell at the last sample() (cell sampling)
 };
 
 }  // namespace laden::coupling

@@ -53,10 +53,12 @@ class PorositySmoothedKernel {
 
  private:
   static constexpr int max_cells_per_axis = 64;
+  // Only [0, count) is written and read: the arrays are left uninitialised
+  // (zeroing 768 bytes per axis and call cost more than the weights).
   struct Axis {
     int count = 0;
-    std::array<int, max_cells_per_axis> cell{};
-    std::array<double, max_cells_per_axis> weight{};
+    std::array<int, max_cells_per_axis> cell;
+    std::array<double, max_cells_per_axis> weight;
   };
   Axis axis_weights(int axis, double x) const;
 
