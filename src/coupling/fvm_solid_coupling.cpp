@@ -78,6 +78,9 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
     for (std::size_t c = 0; c < grid_.cell_count(); ++c)
       interstitial_velocity_[c] = cell_interstitial_velocity(fluid, cell_index(grid_, c));
   }
+  weight_start_.assign(1, 0);
+  weight_cell_.clear();
+  weight_value_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = solids.position[i];
     const auto ijk = grid_.cell_of(x);
@@ -90,9 +93,12 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
       double eps = 0.0;
       Vec3 u;
       kernel_->for_each_weight(x, [&](std::size_t cell, double w) {
+        weight_cell_.push_back(static_cast<std::uint32_t>(cell));
+        weight_value_.push_back(w);
         eps += w * fluid_fraction_[cell];
         if (sampling_ == fvm::VelocitySampling::cell) u += w * interstitial_velocity_[cell];
       });
+      weight_start_.push_back(static_cast<std::uint32_t>(weight_cell_.size()));
       s.fluid_fraction = eps;
       s.fluid_velocity = sampling_ == fvm::VelocitySampling::cell ? u : fluid.velocity_at(x, sampling_);
     } else {
@@ -117,11 +123,13 @@ void FvmSolidCoupling::momentum_source(std::vector<Vec3>& S, std::vector<double>
   S.assign(grid_.cell_count(), Vec3{});
   K.assign(grid_.cell_count(), 0.0);
   for (std::size_t i = 0; i < cell_of_solid_.size(); ++i) {
-    if (kernel_) {
-      kernel_->for_each_weight(solid_position_[i], [&](std::size_t c, double w) {
+    if (kernel_) {  // the weights sample() used, at the same positions
+      for (std::uint32_t q = weight_start_[i]; q < weight_start_[i + 1]; ++q) {
+        const std::size_t c = weight_cell_[q];
+        const double w = weight_value_[q];
         K[c] += w * coefficient_[i] * inverse_volume;
         S[c] += w * coefficient_[i] * inverse_volume * solid_velocity_[i];
-      });
+      }
       continue;
     }
     const std::size_t c = cell_of_solid_[i];

@@ -15,6 +15,7 @@
 // eps_c, eps_i and u_f,i at the sphere, and the share of its F_D (and of K, S)
 // each cell receives, instead of "the cell containing the centre".
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -79,6 +80,10 @@ class FvmSolidCoupling {
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
   std::vector<Vec3> solid_position_;        // x_i of the last sample() (smoothed mapping)
   std::vector<Vec3> interstitial_velocity_;  // u_f of each cell at the last sample() (cell sampling)
+  // The smoothed kernel's weights of each solid at the last sample(): solid
+  // i's cells and weights are [weight_start_[i], weight_start_[i + 1]).
+  std::vector<std::uint32_t> weight_start_, weight_cell_;
+  std::vector<double> weight_value_;
 };
 
 }  // namespace laden::coupling
