@@ -48,7 +48,9 @@ std::string to_string(const Value& value) {
     std::string operator()(bool v) const { return v ? "true" : "false"; }
     std::string operator()(const std::string& v) const { return "\"" + v + "\""; }
     std::string operator()(const Vec3& v) const {
-      return "[" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + "]";
+      std::string s = "[";  // appended, not "[" + string&&: GCC 12's false -Wrestrict
+      s += number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z);
+      return s + "]";
     }
     std::string operator()(const std::vector<double>& v) const {
       std::string s = "[";
