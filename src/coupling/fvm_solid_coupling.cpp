@@ -71,7 +71,6 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
   cell_of_solid_.resize(n);
   coefficient_.resize(n);
   solid_velocity_.assign(solids.velocity.begin(), solids.velocity.begin() + n);
-  solid_position_.assign(solids.position.begin(), solids.position.begin() + n);
   // u_f of every cell once (the smoothed mapping reads each cell for many spheres).
   if (sampling_ == fvm::VelocitySampling::cell) {
     interstitial_velocity_.resize(grid_.cell_count());

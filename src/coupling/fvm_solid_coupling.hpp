@@ -78,7 +78,6 @@ class FvmSolidCoupling {
   std::vector<std::size_t> cell_of_solid_;  // cell containing each solid at the last sample()
   std::vector<double> coefficient_;         // beta_i of the last sample()
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
-  std::vector<Vec3> solid_position_;        // x_i of the last sample() (smoothed mapping)
   std::vector<Vec3> interstitial_velocity_;  // u_f of each cell at the last sample() (cell sampling)
   // The smoothed kernel's weights of each solid at the last sample(): solid
   // i's cells and weights are [weight_start_[i], weight_start_[i + 1]).
