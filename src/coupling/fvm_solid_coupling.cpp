@@ -71,12 +71,18 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
   cell_of_solid_.resize(n);
   coefficient_.resize(n);
   solid_velocity_.assign(solids.velocity.begin(), solids.velocity.begin() + n);
-  // u_f of every cell once (the smoothed mapping reads each cell for many spheres).
-  if (sampling_ == fvm::VelocitySampling::cell) {
-    interstitial_velocity_.resize(grid_.cell_count());
-    for (std::size_t c = 0; c < grid_.cell_count(); ++c)
-      interstitial_velocity_[c] = cell_interstitial_velocity(fluid, cell_index(grid_, c));
-  }
+  // u_f of a cell once per sample, when a sphere first reads it (many spheres
+  // read one cell; a large grid with few spheres computes only their cells).
+  velocity_stamp_.resize(grid_.cell_count(), 0);
+  interstitial_velocity_.resize(grid_.cell_count());
+  ++sample_stamp_;
+  const auto cell_velocity = [&](std::size_t cell) -> const Vec3& {
+    if (velocity_stamp_[cell] != sample_stamp_) {
+      interstitial_velocity_[cell] = cell_interstitial_velocity(fluid, cell_index(grid_, cell));
+      velocity_stamp_[cell] = sample_stamp_;
+    }
+    return interstitial_velocity_[cell];
+  };
   weight_start_.assign(1, 0);
   weight_cell_.clear();
   weight_value_.clear();
@@ -95,7 +101,7 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
         weight_cell_.push_back(static_cast<std::uint32_t>(cell));
         weight_value_.push_back(w);
         eps += w * fluid_fraction_[cell];
-        if (sampling_ == fvm::VelocitySampling::cell) u += w * interstitial_velocity_[cell];
+        if (sampling_ == fvm::VelocitySampling::cell) u += w * cell_velocity(cell);
       });
       weight_start_.push_back(static_cast<std::uint32_t>(weight_cell_.size()));
       s.fluid_fraction = eps;
@@ -103,7 +109,7 @@ void FvmSolidCoupling::sample(const fvm::FvmSolver& fluid, const dem::ParticleSt
     } else {
       s.fluid_fraction = fluid_fraction_[c];  // eps_i: the cell containing the sphere (the paper)
       s.fluid_velocity =
-          sampling_ == fvm::VelocitySampling::cell ? interstitial_velocity_[c] : fluid.velocity_at(x, sampling_);
+          sampling_ == fvm::VelocitySampling::cell ? cell_velocity(c) : fluid.velocity_at(x, sampling_);
     }
     const double d = 2.0 * solids.radius[i];
     interactions_[i] = interaction_force(*drag_, s, solids.velocity[i], d, solids.volume[i], physics_);

@@ -78,7 +78,11 @@ class FvmSolidCoupling {
   std::vector<std::size_t> cell_of_solid_;  // cell containing each solid at the last sample()
   std::vector<double> coefficient_;         // beta_i of the last sample()
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
-  std::vector<Vec3> interstitial_velocity_;  // u_f of each cell at the last sample() (cell sampling)
+  // u_f of the cells read by the last sample() (cell sampling): valid where
+  // velocity_stamp_ equals sample_stamp_.
+  std::vector<Vec3> interstitial_velocity_;
+  std::vector<std::uint64_t> velocity_stamp_;
+  std::uint64_t sample_stamp_ = 0;
   // The smoothed kernel's weights of each solid at the last sample(): solid
   // i's cells and weights are [weight_start_[i], weight_start_[i + 1]).
   std::vector<std::uint32_t> weight_start_, weight_cell_;

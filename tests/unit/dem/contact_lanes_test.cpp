@@ -8,6 +8,7 @@
 // sliding and sticking, contacts across a periodic face.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <type_traits>
@@ -79,14 +80,23 @@ TEST(DemContactLanes, Sse2AndAvx2LanesGiveTheScalarBits) {
   const double mu = 0.5, dt = 1e-5;
 
   const PairSlots scalar = evaluate(Path::scalar, model, domain, p, list, damping, mu, dt);
-  std::size_t touching = 0, sliding = 0;
+  // Sliding contacts sit on the Coulomb limit |F_t| = mu |F_n| (F_n along the
+  // contact normal, F_t the rest of the force); sticking ones below it.
+  const PeriodicBox periodic(domain);
+  std::size_t touching = 0, sliding = 0, sticking = 0;
   for (std::size_t k = 0; k < list.pair_count(); ++k) {
-    touching += scalar.touching[k];
-    // Sliding: the spring was reset to the Coulomb limit (shorter than it was stored).
-    if (scalar.touching[k] && norm2(scalar.history[k]) < 0.99 * norm2(list.history()[k])) ++sliding;
+    if (!scalar.touching[k]) continue;
+    ++touching;
+    const Vec3 d = periodic.minimum_image(p.position[list.pair_owner()[k]] - p.position[list.partner()[k]]);
+    const Vec3 n = d * (1.0 / norm(d));
+    const double fn = dot(scalar.force[k], n);
+    const double ft = norm(scalar.force[k] - fn * n), limit = mu * std::fabs(fn);
+    if (std::fabs(ft - limit) <= 1e-9 * limit) ++sliding;
+    else if (ft < 0.99 * limit) ++sticking;
   }
   ASSERT_GT(touching, 100u) << "the packing should hold many contacts";
   ASSERT_GT(sliding, 20u) << "some contacts should slide";
+  ASSERT_GT(sticking, 20u) << "some contacts should stick";
   ASSERT_LT(touching, list.pair_count()) << "some listed pairs should be apart";
 
   const PairSlots sse2 = evaluate(Path::sse2, model, domain, p, list, damping, mu, dt);
