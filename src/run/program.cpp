@@ -1,11 +1,12 @@
 #include "program.hpp"
 
 #include "case_keys.hpp"
-#include "dem_simulation.hpp"
+#include "coupled_simulation.hpp"
+#include "coupling_keys.hpp"
+#include "dem_state_io.hpp"
 #include "domain.hpp"
-#include "fvm_dem_simulation.hpp"
 #include "fvm_simulation.hpp"
-#include "sph_dem_simulation.hpp"
+#include "sph_dem_analysis.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::run {
@@ -17,20 +18,22 @@ Schema full_schema() {
   declare_dem_keys(schema);
   declare_sph_keys(schema);
   declare_fvm_keys(schema);
-  declare_sph_dem_keys(schema);
+  coupling::declare_coupling_keys(schema);
+  declare_coupled_analysis_keys(schema);
   return schema;
 }
 
 SimulationRegistry full_registry() {
   SimulationRegistry registry;
-  registry.add("none", make_dem_simulation);
-  // SPH alone, or SPH coupled to the DEM when the case has solids.
+  registry.add("none", make_coupled_simulation);
+  // A fluid alone, or coupled to the DEM when the case has solids: one coupled
+  // simulation for every method.
   registry.add("sph", [](const Config& config, const Domain& domain, io::OutputDir& out) {
-    return case_has_solids(config) ? make_sph_dem_simulation(config, domain, out)
+    return case_has_solids(config) ? make_coupled_simulation(config, domain, out)
                                         : make_sph_simulation(config, domain, out);
   });
   registry.add("fvm", [](const Config& config, const Domain& domain, io::OutputDir& out) {
-    return case_has_solids(config) ? make_fvm_dem_simulation(config, domain, out)
+    return case_has_solids(config) ? make_coupled_simulation(config, domain, out)
                                         : make_fvm_simulation(config, domain, out);
   });
   return registry;

@@ -48,6 +48,9 @@ class CoupledProbe {
   virtual const Domain& domain() const = 0;
 };
 
+// Extra records the mesh-based side keeps for an analysis (fvm_dem_case_records.hpp).
+enum class FvmCaseRecords { none, sphere_in_one_cell, block_layers };
+
 class CoupledAnalysis {
  public:
   virtual ~CoupledAnalysis() = default;
@@ -60,6 +63,7 @@ class CoupledAnalysis {
   virtual bool done() const { return false; }
   // The analysis compares with a run without solids (porous_block_settling).
   virtual bool wants_fluid_only_reference() const { return false; }
+  virtual FvmCaseRecords fvm_records() const { return FvmCaseRecords::none; }
   virtual void save(io::CheckpointWriter&) const {}
   virtual void load(io::CheckpointReader&) {}
 };

@@ -48,6 +48,7 @@ class BlockSettlingAnalysis final : public CoupledAnalysis {
   }
 
   bool wants_fluid_only_reference() const override { return true; }
+  FvmCaseRecords fvm_records() const override { return FvmCaseRecords::block_layers; }
   std::vector<std::string> series_columns() const override {
     return {"z_block", "v_block", "p_level1", "p_level2"};
   }

@@ -78,6 +78,7 @@ class SingleParticleAnalysis final : public CoupledAnalysis {
   }
 
   bool done() const override { return end_at_clearance_ && !height_.empty() && height_.back() < clearance_; }
+  FvmCaseRecords fvm_records() const override { return FvmCaseRecords::sphere_in_one_cell; }
 
   void save(io::CheckpointWriter& out) const override {
     out.array(time_), out.array(speed_), out.array(eps_), out.array(height_);

@@ -11,7 +11,7 @@
 
 #include "case_keys.hpp"
 #include "dem_setup.hpp"
-#include "dem_simulation.hpp"
+#include "coupled_simulation.hpp"
 #include "errors.hpp"
 #include "program.hpp"
 #include "runner.hpp"
@@ -75,16 +75,16 @@ TEST(DemSimulation, RestartThroughACheckpointIsBitExact) {
   const Config config = parse(bed_case);
   const Domain domain = domain_from_config(config);
   io::OutputDir out(fresh("restart"));
-  auto straight = make_dem_simulation(config, domain, out);
+  auto straight = make_coupled_simulation(config, domain, out);
   straight->schedule_stop(0.02);
   run_until(*straight, 0.04);
 
-  auto first = make_dem_simulation(config, domain, out);
+  auto first = make_coupled_simulation(config, domain, out);
   first->schedule_stop(0.02);
   run_until(*first, 0.02);
   const auto checkpoint = fresh("restart.bin");
   saved_state(*first, checkpoint);
-  auto resumed = make_dem_simulation(config, domain, out);
+  auto resumed = make_coupled_simulation(config, domain, out);
   io::CheckpointReader reader(checkpoint);
   resumed->load(reader);
   EXPECT_EQ(resumed->time(), 0.02);
@@ -94,7 +94,7 @@ TEST(DemSimulation, RestartThroughACheckpointIsBitExact) {
 
   // The comparison can fail: a different gravity gives another state.
   const Config other = parse(bed_case, {"solids.gravity=[0,0,-9]"});
-  auto changed = make_dem_simulation(other, domain, out);
+  auto changed = make_coupled_simulation(other, domain, out);
   run_until(*changed, 0.04);
   EXPECT_FALSE(saved_state(*straight, fresh("a.bin")) == saved_state(*changed, fresh("c.bin")));
 }
@@ -128,10 +128,10 @@ kn = 2000.0
   io::OutputDir out(fresh("threads"));
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  auto one = make_dem_simulation(config, domain, out);
+  auto one = make_coupled_simulation(config, domain, out);
   run_until(*one, 0.002);
   omp_set_num_threads(2);
-  auto two = make_dem_simulation(config, domain, out);
+  auto two = make_coupled_simulation(config, domain, out);
   run_until(*two, 0.002);
   omp_set_num_threads(threads);
   EXPECT_GT(one->series_values()[6], 0.0);  // contacts happened
@@ -143,7 +143,7 @@ TEST(DemSimulation, RunWritesSeriesFramesAndSummary) {
   const Domain domain = domain_from_config(config);
   const auto root = fresh("run");
   io::OutputDir out(root);
-  auto sim = make_dem_simulation(config, domain, out);
+  auto sim = make_coupled_simulation(config, domain, out);
   RunOptions options;
   options.case_name = "bed";
   options.quiet = true;
@@ -168,13 +168,13 @@ TEST(DemSimulation, UnphysicalValuesAreRejected) {
   io::OutputDir out(fresh("bad"));
   // Cross-key checks made while building.
   try {
-    make_dem_simulation(parse(bed_case, {"dem.collision_time=1e-4"}), domain, out);
+    make_coupled_simulation(parse(bed_case, {"dem.collision_time=1e-4"}), domain, out);
     FAIL() << "kn and collision_time together were accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("dem.collision_time"), std::string::npos) << e.what();
   }
   try {
-    make_dem_simulation(parse(bed_case, {"dem.time_step=1e-3"}), domain, out);
+    make_coupled_simulation(parse(bed_case, {"dem.time_step=1e-3"}), domain, out);
     FAIL() << "a time step above t_c/5 was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("t_c"), std::string::npos) << e.what();
@@ -182,7 +182,7 @@ TEST(DemSimulation, UnphysicalValuesAreRejected) {
   try {
     std::string text = bed_case;
     text.replace(text.find("counts = [6, 6, 5]"), 18, "counts = [6, 6, 0.5]");
-    make_dem_simulation(parse(text), domain, out);
+    make_coupled_simulation(parse(text), domain, out);
     FAIL() << "a fractional count was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("counts"), std::string::npos) << e.what();
@@ -199,7 +199,7 @@ fluid = "open"
                               {"solids.spheres[0].velocity=[0, 0, 3]"});
   const Domain domain = domain_from_config(config);
   io::OutputDir out(fresh("leave"));
-  auto sim = make_dem_simulation(config, domain, out);
+  auto sim = make_coupled_simulation(config, domain, out);
   try {
     run_until(*sim, 0.04);
     FAIL() << "the sphere left unnoticed";

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "fvm_dem_simulation.hpp"
+#include "coupled_simulation.hpp"
 #include "sph_dem_case_runner.hpp"
 
 namespace laden::test {
@@ -18,7 +18,7 @@ inline nlohmann::json run_fvm_dem_case(const std::string& case_file, std::vector
   std::filesystem::remove_all(out_path);
   io::OutputDir out(out_path);
   const auto start = std::chrono::steady_clock::now();
-  auto simulation = run::make_fvm_dem_simulation(config, domain, out);
+  auto simulation = run::make_coupled_simulation(config, domain, out);
   run::RunOptions options;
   options.case_name = std::filesystem::path(case_file).stem().string();
   options.version = "test";

@@ -12,7 +12,7 @@
 #include "domain.hpp"
 #include "program.hpp"
 #include "runner.hpp"
-#include "sph_dem_simulation.hpp"
+#include "coupled_simulation.hpp"
 
 namespace laden::test {
 
@@ -26,7 +26,7 @@ inline nlohmann::json run_coupled_case(const std::string& case_file, const std::
   const Domain domain = domain_from_config(config);
   std::filesystem::remove_all(out_path);
   io::OutputDir out(out_path);
-  auto simulation = run::make_sph_dem_simulation(config, domain, out);
+  auto simulation = run::make_coupled_simulation(config, domain, out);
   run::RunOptions options;
   options.case_name = std::filesystem::path(case_file).stem().string();
   options.version = "test";

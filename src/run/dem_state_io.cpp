@@ -1,5 +1,4 @@
-#include "stop_times.hpp"
-#include "dem_simulation.hpp"
+#include "dem_state_io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -119,78 +118,42 @@ BedState bed_state(const dem::DemSolver& solver) {
   return b;
 }
 
-class DemSimulation final : public Simulation {
- public:
-  DemSimulation(const Config& config, const Domain& domain)
-      : solver_(dem::make_solver(config, domain)), end_time_(config.real("case.end_time")) {}
-
-  double time() const override { return solver_->time(); }
-  double end_time() const override { return end_time_; }
-  std::uint64_t step_count() const override { return solver_->step_count(); }
-
-  void schedule_stop(double t) override {
-    stops_.add(t);
-  }
-
-  void advance() override {
-    const double t = solver_->time();
-    const double dt = solver_->time_step();
-    // Land exactly on scheduled stops and on the end time.
-    solver_->step_to(stops_.step_end(t, dt, end_time_));
-  }
-
-  std::vector<std::string> series_columns() const override {
-    return {"kinetic_energy", "max_speed", "mean_velocity_z", "mean_z", "top_z", "bottom_z",
-            "contacts", "wall_contacts", "max_overlap_ratio", "gravity_factor"};
-  }
-
-  std::vector<double> series_values() const override {
-    const BedState b = bed_state(*solver_);
-    const dem::ContactCounts c = solver_->contact_counts();
-    return {b.kinetic_energy, b.max_speed, b.mean_velocity_z, b.mean_z, b.top_z, b.bottom_z,
-            static_cast<double>(c.pairs), static_cast<double>(c.walls), c.max_overlap_ratio,
-            solver_->gravity_factor()};
-  }
-
-  std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
-    return {write_dem_frame(out, frame, *solver_)};
-  }
-
-  // Scheduled stops are not state: the runner announces them again after a restart.
-  void save(io::CheckpointWriter& out) const override { save_dem_state(out, *solver_); }
-  void load(io::CheckpointReader& in) override { load_dem_state(in, *solver_); }
-
-  void finish(io::OutputDir&, nlohmann::json& results) override {
-    const BedState b = bed_state(*solver_);
-    const dem::ContactCounts c = solver_->contact_counts();
-    const auto& model = solver_->contact_model();
-    results["spheres"] = solver_->particles().owned();
-    results["clumps"] = solver_->clumps().count();
-    results["final_kinetic_energy"] = b.kinetic_energy;
-    results["final_max_speed"] = b.max_speed;
-    results["bed_height"] = b.top_z - solver_->domain().lo.z;
-    results["mean_z"] = b.mean_z;
-    results["contacts"] = c.pairs;
-    results["wall_contacts"] = c.walls;
-    results["max_overlap_ratio"] = c.max_overlap_ratio;
-    results["dem_time_step"] = solver_->time_step();
-    results["contact_time"] = model.contact_time();
-    results["normal_stiffness"] = model.normal_stiffness();
-    results["contact_model"] = model.normal_name + " + " + model.damping_name + " + " + model.tangential_name;
-    results["neighbour_list_builds"] = solver_->neighbours().rebuild_count();
-    results["dem_steps"] = solver_->step_count();
-  }
-
- private:
-  std::unique_ptr<dem::DemSolver> solver_;
-  double end_time_;
-  StopTimes stops_;
-};
-
 }  // namespace
 
-std::unique_ptr<Simulation> make_dem_simulation(const Config& config, const Domain& domain, io::OutputDir&) {
-  return std::make_unique<DemSimulation>(config, domain);
+std::vector<std::string> dem_series_columns() {
+  return {"kinetic_energy", "max_speed", "mean_velocity_z", "mean_z", "top_z", "bottom_z",
+          "contacts", "wall_contacts", "max_overlap_ratio", "gravity_factor"};
 }
+
+std::vector<double> dem_series_values(const dem::DemSolver& solver) {
+  const BedState b = bed_state(solver);
+  const dem::ContactCounts c = solver.contact_counts();
+  return {b.kinetic_energy, b.max_speed, b.mean_velocity_z, b.mean_z, b.top_z, b.bottom_z,
+          static_cast<double>(c.pairs), static_cast<double>(c.walls), c.max_overlap_ratio,
+          solver.gravity_factor()};
+}
+
+void dem_results(const dem::DemSolver& solver, nlohmann::json& results) {
+  const BedState b = bed_state(solver);
+  const dem::ContactCounts c = solver.contact_counts();
+  const auto& model = solver.contact_model();
+  results["spheres"] = solver.particles().owned();
+  results["clumps"] = solver.clumps().count();
+  results["final_kinetic_energy"] = b.kinetic_energy;
+  results["final_max_speed"] = b.max_speed;
+  results["bed_height"] = b.top_z - solver.domain().lo.z;
+  results["mean_z"] = b.mean_z;
+  results["contacts"] = c.pairs;
+  results["wall_contacts"] = c.walls;
+  results["max_overlap_ratio"] = c.max_overlap_ratio;
+  results["dem_time_step"] = solver.time_step();
+  results["contact_time"] = model.contact_time();
+  results["normal_stiffness"] = model.normal_stiffness();
+  results["contact_model"] = model.normal_name + " + " + model.damping_name + " + " + model.tangential_name;
+  results["neighbour_list_builds"] = solver.neighbours().rebuild_count();
+  results["dem_steps"] = solver.step_count();
+}
+
+
 
 }  // namespace laden::run

@@ -1,0 +1,228 @@
+#include "coupled_simulation.hpp"
+
+#include <cmath>
+
+#include "coupling_keys.hpp"
+#include "coupled_fluid.hpp"
+#include "dem_setup.hpp"
+#include "dem_state_io.hpp"
+#include "fvm_coupled_fluid.hpp"
+#include "sph_coupled_fluid.hpp"
+#include "sph_dem_analysis.hpp"
+#include "stop_times.hpp"
+
+namespace laden::run {
+
+bool case_has_solids(const Config& config) {
+  return !config.tables("solids.blocks").empty() || !config.tables("solids.spheres").empty();
+}
+
+namespace {
+
+class CoupledSimulation final : public Simulation, private CoupledProbe {
+ public:
+  CoupledSimulation(const Config& config, const Domain& domain)
+      : domain_(domain),
+        method_(config.string("fluid.method")),
+        end_time_(config.real("case.end_time")) {
+    if (method_ == "none") {
+      dem_ = dem::make_solver(config, domain);
+      return;
+    }
+    settings_ = coupling::coupling_settings_from_config(config, 1.0);
+    fluid_gravity_ = config.vec3("fluid.gravity");
+    dem::DemSetup setup = dem::setup_from_config(config, domain);
+    setup.settings.ambient_density = config.real("fluid.density");  // eq:f_g_damping with rho_f
+    for (std::size_t i = 0; i < setup.particles.owned(); ++i) movable_ = movable_ || !setup.particles.fixed[i];
+    if (movable_ && norm(setup.settings.gravity - fluid_gravity_) > 1e-12 * norm(fluid_gravity_))
+      config.fail("solids.gravity", "equal to fluid.gravity in a coupled case with moving solids");
+    dem_ = std::make_unique<dem::DemSolver>(domain, std::move(setup.model), setup.settings, std::move(setup.particles));
+
+    analysis_ = make_coupled_analysis(config, domain);
+    const auto& solids = dem_->particles();
+    if (method_ == "sph")
+      fluid_ = make_sph_coupled_fluid(config, domain, solids,
+                                      {analysis_ && analysis_->wants_fluid_only_reference()});
+    else
+      fluid_ = make_fvm_coupled_fluid(
+          config, domain, solids, {movable_, analysis_ ? analysis_->fvm_records() : FvmCaseRecords::none});
+    by_id_eps_.assign(solids.owned(), 1.0);
+    by_id_drag_.assign(solids.owned(), Vec3{});
+    if (fluid_->interactions().size() == solids.owned()) record_samples();
+    for (double t : {settings_.release_time, settings_.fluid_gravity_time})
+      if (t > 0.0) stops_.add(t);
+    for (double t : fluid_->stop_times())
+      if (t > 0.0) stops_.add(t);
+  }
+
+  double time() const override { return fluid_ ? time_ : dem_->time(); }
+  double end_time() const override { return end_time_; }
+  std::uint64_t step_count() const override { return fluid_ ? steps_ : dem_->step_count(); }
+  void schedule_stop(double t) override { stops_.add(t); }
+
+  void advance() override {
+    if (!fluid_) {  // Land exactly on scheduled stops and on the end time.
+      dem_->step_to(stops_.step_end(dem_->time(), dem_->time_step(), end_time_));
+      return;
+    }
+    // Land exactly on release, gravity start, end of settling and checkpoints.
+    const double target = stops_.step_end(time_, fluid_->stable_time_step(time_), end_time_);
+    const double dt = target - time_;
+    const bool released = time_ >= settings_.release_time;
+    const Vec3 g_now = time_ >= settings_.fluid_gravity_time ? fluid_gravity_ : Vec3{};
+
+    fluid_->sample(dem_->particles(), g_now);
+    record_samples();
+    fluid_->take_interaction_forces(time_);
+    // DEM sub-steps with F_int (eq:sp_newton); held solids do not move.
+    const bool solids_move = released && movable_;
+    if (solids_move) {
+      auto& solids = dem_->particles();
+      const auto& interaction = fluid_->interactions();
+      for (std::size_t i = 0; i < solids.owned(); ++i) solids.external_force[i] = interaction[i].interaction;
+      solids.external_force_active = true;
+      substeps_ += dem_->advance(dt);
+    }
+    fluid_->solids_moved(dem_->particles(), solids_move);
+    fluid_->advance(time_, target);
+    time_ = target;
+    ++steps_;
+    last_dt_ = dt;
+  }
+
+  std::vector<std::string> series_columns() const override {
+    if (!fluid_) return dem_series_columns();
+    if (analysis_) return analysis_->series_columns();
+    std::vector<std::string> columns{"dt", "solid_velocity_x", "solid_velocity_y", "solid_velocity_z",
+                                     "mean_solid_fluid_fraction"};
+    for (auto& c : fluid_->series_columns()) columns.push_back(std::move(c));
+    return columns;
+  }
+
+  std::vector<double> series_values() const override {
+    if (!fluid_) return dem_series_values(*dem_);
+    if (analysis_) return analysis_->series_values(*this);
+    const auto& p = dem_->particles();
+    Vec3 v;
+    double eps = 0.0;
+    for (std::size_t i = 0; i < p.owned(); ++i) v += p.velocity[i], eps += by_id_eps_[p.id[i]];
+    const double n = std::max<double>(1.0, p.owned());
+    std::vector<double> values{last_dt_, v.x / n, v.y / n, v.z / n, eps / n};
+    for (double x : fluid_->series_values()) values.push_back(x);
+    return values;
+  }
+
+  std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
+    if (!fluid_) return {write_dem_frame(out, frame, *dem_)};
+    return {fluid_->write_frame(out, frame), write_dem_frame(out, frame, *dem_)};
+  }
+
+  bool done() const override { return analysis_ && analysis_->done(); }
+
+  void observe(io::OutputDir& out) override {
+    if (!fluid_) return;
+    if (analysis_) analysis_->observe(*this, out);
+    fluid_->observe(*this, time_);
+  }
+
+  // Scheduled stops are not state: the runner announces them again after a restart.
+  void save(io::CheckpointWriter& out) const override {
+    if (!fluid_) return save_dem_state(out, *dem_);
+    out.tag(fluid_->checkpoint_name());
+    out.value(time_), out.value(steps_), out.value(last_dt_), out.value(substeps_);
+    fluid_->save_fluid(out);
+    save_dem_state(out, *dem_);
+    out.tag("coupling");
+    fluid_->save_coupling(out);
+    out.array(by_id_eps_), out.array(by_id_drag_);
+    fluid_->save_companion(out);
+    out.tag("coupled-analysis");
+    if (analysis_) analysis_->save(out);
+    fluid_->save_records(out);
+    out.tag("end");
+  }
+
+  void load(io::CheckpointReader& in) override {
+    if (!fluid_) return load_dem_state(in, *dem_);
+    in.tag(fluid_->checkpoint_name());
+    time_ = in.value<double>(), steps_ = in.value<std::uint64_t>(), last_dt_ = in.value<double>();
+    substeps_ = in.value<std::uint64_t>();
+    fluid_->load_fluid(in);
+    load_dem_state(in, *dem_);
+    in.tag("coupling");
+    fluid_->load_coupling(in);
+    by_id_eps_ = in.array<double>(), by_id_drag_ = in.array<Vec3>();
+    fluid_->load_companion(in);
+    in.tag("coupled-analysis");
+    if (analysis_) analysis_->load(in);
+    fluid_->load_records(in);
+  }
+
+  void finish(io::OutputDir& out, nlohmann::json& results) override {
+    if (!fluid_) return dem_results(*dem_, results);
+    results["solid_particles"] = dem_->particles().owned();
+    results["coupling_mode"] = coupling::to_string(settings_.mode);
+    results["drag_law"] = fluid_->drag().name();
+    results["dem_substeps"] = substeps_;
+    fluid_->finish(out, results);
+    if (analysis_) analysis_->finish(*this, out, results);
+    fluid_->finish_records(*this, out, results);
+  }
+
+ private:
+  // CoupledProbe.
+  double release_time() const override { return settings_.release_time; }
+  double fluid_gravity_time() const override { return settings_.fluid_gravity_time; }
+  const dem::DemSolver& solids() const override { return *dem_; }
+  double solid_fluid_fraction(std::int64_t id) const override { return by_id_eps_[id]; }
+  Vec3 solid_drag(std::int64_t id) const override { return by_id_drag_[id]; }
+  Vec3 mean_fluid_velocity(int axis, double level, double thickness) const override {
+    return fluid_->mean_fluid_velocity(axis, level, thickness);
+  }
+  double mean_pressure(int axis, double level, double thickness) const override {
+    return fluid_->mean_pressure(axis, level, thickness);
+  }
+  double reference_mean_pressure(int axis, double level, double thickness) const override {
+    return fluid_->reference_mean_pressure(axis, level, thickness);
+  }
+  double reference_fluid_volume() const override { return fluid_->reference_fluid_volume(); }
+  double fluid_mass() const override { return fluid_->fluid_mass(); }
+  double fluid_volume() const override { return fluid_->fluid_volume(); }
+  const coupling::DragLaw& drag() const override { return fluid_->drag(); }
+  FluidProperties fluid() const override { return fluid_->properties(); }
+  Vec3 gravity() const override { return fluid_gravity_; }
+  const Domain& domain() const override { return domain_; }
+
+  // eps_i and F_D of the last sample, by sphere id (the store may reorder).
+  void record_samples() {
+    const auto& p = dem_->particles();
+    const auto& interactions = fluid_->interactions();
+    for (std::size_t i = 0; i < p.owned(); ++i) {
+      by_id_eps_[p.id[i]] = fluid_->sampled_fluid_fraction(i);
+      by_id_drag_[p.id[i]] = interactions[i].drag;
+    }
+  }
+
+  Domain domain_;
+  std::string method_;
+  double end_time_;
+  coupling::CouplingSettings settings_;
+  Vec3 fluid_gravity_;
+  bool movable_ = false;
+  std::unique_ptr<dem::DemSolver> dem_;
+  std::unique_ptr<CoupledAnalysis> analysis_;
+  std::unique_ptr<CoupledFluid> fluid_;
+  StopTimes stops_;
+  std::vector<double> by_id_eps_;
+  std::vector<Vec3> by_id_drag_;
+  double time_ = 0.0, last_dt_ = 0.0;
+  std::uint64_t steps_ = 0, substeps_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulation> make_coupled_simulation(const Config& config, const Domain& domain, io::OutputDir&) {
+  return std::make_unique<CoupledSimulation>(config, domain);
+}
+
+}  // namespace laden::run

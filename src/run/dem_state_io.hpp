@@ -1,0 +1,31 @@
+// The DEM's state as the run sees it: its checkpoint section, its VTK frame,
+// and the bed statistics of series.csv and summary.json of a DEM-only run
+// (fluid.method = "none"). Used by the coupled simulation for every method.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "dem_solver.hpp"
+#include "simulation.hpp"
+
+namespace laden::run {
+
+// Declares every solids.* and dem.* key (see src/dem/dem_setup.cpp).
+void declare_dem_keys(Schema& schema);
+
+// Checkpoint of a DEM solver. load throws InputError when the checkpoint's
+// sphere count differs from the case.
+void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver);
+void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
+
+// VTK frame of the spheres: radius, id, clump, fixed, velocity, angular velocity, force.
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::DemSolver& solver);
+
+// A DEM-only run's series.csv (energies, speeds, contacts, bed heights) and results.
+std::vector<std::string> dem_series_columns();
+std::vector<double> dem_series_values(const dem::DemSolver& solver);
+void dem_results(const dem::DemSolver& solver, nlohmann::json& results);
+
+}  // namespace laden::run

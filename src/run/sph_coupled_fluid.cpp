@@ -1,0 +1,232 @@
+#include "sph_coupled_fluid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "coupling_keys.hpp"
+#include "sph_checkpoint.hpp"
+#include "sph_coupling.hpp"
+#include "sph_dem_analysis.hpp"
+#include "sph_dem_fill.hpp"
+#include "sph_dem_probe.hpp"
+#include "sph_setup.hpp"
+#include "vtk_writer.hpp"
+
+namespace laden::run {
+
+namespace {
+
+double solid_volume_of(const dem::ParticleStore& p) {
+  double v = 0.0;
+  for (std::size_t i = 0; i < p.owned(); ++i) v += p.volume[i];
+  return v;
+}
+
+class SphCoupledFluid final : public CoupledFluid {
+ public:
+  SphCoupledFluid(const Config& config, const Domain& domain, const dem::ParticleStore& solids,
+                  const SphCoupledOptions& options)
+      : domain_(domain),
+        case_(sph_case_from_config(config, domain)),
+        settings_(coupling::coupling_settings_from_config(config, case_.smoothing_length)),
+        settling_duration_(config.real("sph.settling.duration")),
+        damping_rate_(config.real("sph.settling.damping_rate")) {
+    fluid_gravity_ = case_.gravity;
+    if (settings_.fluid_gravity_time > 0.0) {
+      // The body force enters as an external force from then on; the ghost
+      // walls extrapolate pressure with the solver's gravity, so no wall may
+      // face along gravity.
+      for (const auto& w : case_.walls)
+        if (std::abs(dot(w.normal, fluid_gravity_)) > 1e-12 * norm(fluid_gravity_))
+          config.fail("coupling.fluid_gravity_time", "0 when a wall faces along fluid.gravity (wall " + w.name + ")");
+      case_.parameters.rates.gravity = Vec3{};
+    }
+    sph::FluidParticles fluid = settings_.fraction_matched_fill
+                                    ? coupled_fluid_fill(config, domain, case_, CoupledFillOptions{true, 0.0})
+                                    : std::move(case_.particles);
+    case_.particles = sph::FluidParticles{};
+    solver_ = std::make_unique<sph::WcsphSolver>(case_.parameters, case_.kernel, domain, case_.walls, std::move(fluid));
+
+    auto drag = coupling::make_drag_law_registry().make(config.string("coupling.drag"), config);
+    const sph::Kernel coupling_kernel =
+        settings_.kernel.empty() ? case_.kernel
+                                 : sph::make_kernel(settings_.kernel, case_.smoothing_length, domain.dimension);
+    coupling_ = std::make_unique<coupling::SphSolidCoupling>(coupling_kernel, domain, settings_, std::move(drag),
+                                                              case_.reference_density, case_.dynamic_viscosity);
+    coupling_->update_fluid_fraction(solver_->particles(), solids);
+    apply_fluid_fraction();
+    solver_->initialize();
+    solver_->check(0.0);
+
+    if (options.fluid_only_reference) {
+      double area = 1.0;
+      const int axis = gravity_axis(case_.gravity);
+      for (int a = 0; a < domain.dimension; ++a)
+        if (a != axis) area *= domain.length()[a];
+      const double lowered = solid_volume_of(solids) / area;
+      reference_ = std::make_unique<sph::WcsphSolver>(
+          case_.parameters, case_.kernel, domain, case_.walls,
+          coupled_fluid_fill(config, domain, case_, CoupledFillOptions{false, lowered}));
+      reference_->initialize();
+    }
+  }
+
+  FluidProperties properties() const override {
+    return {case_.reference_density, case_.dynamic_viscosity, norm(fluid_gravity_)};
+  }
+  const coupling::DragLaw& drag() const override { return coupling_->drag(); }
+  std::vector<double> stop_times() const override { return {settling_duration_}; }
+
+  double stable_time_step(double) const override { return solver_->stable_time_step(); }
+
+  void sample(const dem::ParticleStore& solids, const Vec3& gravity_now) override {
+    coupling_->sample(solver_->particles(), solids, gravity_now);
+  }
+  const std::vector<coupling::SolidInteraction>& interactions() const override { return coupling_->interactions(); }
+  double sampled_fluid_fraction(std::size_t i) const override { return coupling_->samples()[i].fluid_fraction; }
+
+  // eq:f_int_S-F (two-way) plus the delayed body force, as external forces.
+  void take_interaction_forces(double t) override {
+    const bool two_way = settings_.mode == coupling::CouplingMode::two_way;
+    auto& fluid = solver_->particles_for_coupling();
+    if (two_way) coupling_->distribute(fluid);
+    const bool delayed_gravity = settings_.fluid_gravity_time > 0.0 && t >= settings_.fluid_gravity_time;
+    for (std::size_t a = 0; a < fluid.owned(); ++a) {
+      Vec3 f = two_way ? coupling_->fluid_force()[a] : Vec3{};
+      if (delayed_gravity) f += fluid.mass[a] * fluid_gravity_;
+      fluid.external_force[a] = f;
+    }
+  }
+
+  void solids_moved(const dem::ParticleStore& solids, bool) override {
+    coupling_->update_fluid_fraction(solver_->particles(), solids);
+    apply_fluid_fraction();
+  }
+
+  void advance(double t_start, double t_end) override {
+    const double dt = t_end - t_start;
+    const bool settling = t_start < settling_duration_;
+    solver_->advance(dt);
+    if (settling && damping_rate_ > 0.0) solver_->scale_velocities(1.0 / (1.0 + damping_rate_ * dt));
+    solver_->check(t_end);
+    advance_reference(t_end, settling);
+  }
+
+  void observe(const CoupledProbe&, double t) override {
+    if (reference_ && t > settings_.release_time) reference_.reset();  // no longer needed
+  }
+
+  Vec3 mean_fluid_velocity(int axis, double level, double thickness) const override {
+    return slab_mean_velocity(solver_->particles(), domain_, axis, level, thickness);
+  }
+  double mean_pressure(int axis, double level, double thickness) const override {
+    return slab_mean_pressure(solver_->particles(), domain_, axis, level, thickness);
+  }
+  double reference_mean_pressure(int axis, double level, double thickness) const override {
+    return reference_ ? slab_mean_pressure(reference_->particles(), domain_, axis, level, thickness) : NAN;
+  }
+  double reference_fluid_volume() const override { return reference_ ? fluid_volume_of(reference_->particles()) : NAN; }
+  double fluid_mass() const override {
+    double m = 0.0;
+    for (std::size_t a = 0; a < solver_->particles().owned(); ++a) m += solver_->particles().mass[a];
+    return m;
+  }
+  double fluid_volume() const override { return fluid_volume_of(solver_->particles()); }
+
+  FrameFile write_frame(io::OutputDir& out, int frame) override {
+    const auto& p = solver_->particles();
+    const std::size_t n = p.owned();
+    std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
+    std::vector<io::ScalarField> scalars{{"density", {}}, {"pressure", {}}, {"eps", {}}};
+    const auto& eps = coupling_->fluid_fraction();
+    for (std::size_t a = 0; a < n; ++a) {
+      scalars[0].values.push_back(p.density[a]);
+      scalars[1].values.push_back(p.pressure[a]);
+      scalars[2].values.push_back(a < eps.size() ? eps[a] : 1.0);
+    }
+    std::vector<io::VectorField> vectors{{"velocity", {p.velocity.begin(), p.velocity.begin() + n}},
+                                         {"interaction_force", {p.external_force.begin(), p.external_force.begin() + n}}};
+    const std::string file = fmt::format("vtk/fluid_{:06d}.vtp", frame);
+    io::write_vtp(out.file(file), points, scalars, vectors);
+    return {"fluid", file};
+  }
+
+  std::string checkpoint_name() const override { return "sph-dem"; }
+  void save_fluid(io::CheckpointWriter& out) const override { save_fluid_state(out, *solver_); }
+  void load_fluid(io::CheckpointReader& in) override { load_fluid_state(in, *solver_); }
+  void save_coupling(io::CheckpointWriter& out) const override {
+    out.array(coupling_->fluid_fraction());
+    out.array(coupling_->pairs().fluid_reference());
+    out.array(coupling_->pairs().solid_reference());
+  }
+  void load_coupling(io::CheckpointReader& in) override {
+    auto eps = in.array<double>();
+    const auto fluid_reference = in.array<Vec3>();
+    const auto solid_reference = in.array<Vec3>();
+    coupling_->restore(std::move(eps), fluid_reference, solid_reference);
+  }
+  void save_companion(io::CheckpointWriter& out) const override {
+    out.value<std::uint8_t>(reference_ ? 1 : 0);
+    if (reference_) {
+      out.value(reference_time_);
+      save_fluid_state(out, *reference_);
+    }
+  }
+  void load_companion(io::CheckpointReader& in) override {
+    if (in.value<std::uint8_t>()) {
+      reference_time_ = in.value<double>();
+      if (reference_) load_fluid_state(in, *reference_);
+    } else {
+      reference_.reset();
+    }
+  }
+
+  void finish(io::OutputDir&, nlohmann::json& results) override {
+    results["fluid_particles"] = solver_->particles().owned();
+    results["kernel"] = sph::kernel_name(case_.kernel);
+    results["coupling_kernel"] = settings_.kernel.empty() ? sph::kernel_name(case_.kernel) : settings_.kernel;
+    results["fluid_solid_pair_builds"] = coupling_->pairs().builds();
+  }
+
+ private:
+  void apply_fluid_fraction() {
+    if (settings_.mode != coupling::CouplingMode::two_way) return;
+    auto& fluid = solver_->particles_for_coupling();
+    const auto& eps = coupling_->fluid_fraction();
+    std::copy(eps.begin(), eps.end(), fluid.fluid_fraction.begin());
+  }
+
+  // The fluid-only companion follows the main run until release.
+  void advance_reference(double now, bool settling) {
+    if (!reference_ || reference_time_ > settings_.release_time) return;
+    while (reference_time_ < now - 1e-12 * std::max(1.0, now)) {
+      const double dt = std::min(reference_->stable_time_step(), now - reference_time_);
+      reference_->advance(dt);
+      if (settling && damping_rate_ > 0.0) reference_->scale_velocities(1.0 / (1.0 + damping_rate_ * dt));
+      reference_time_ = (now - reference_time_ - dt) < 1e-12 ? now : reference_time_ + dt;
+      reference_->check(reference_time_);
+    }
+  }
+
+  Domain domain_;
+  SphCase case_;
+  coupling::CouplingSettings settings_;
+  double settling_duration_, damping_rate_;
+  Vec3 fluid_gravity_;
+  std::unique_ptr<sph::WcsphSolver> solver_;
+  std::unique_ptr<coupling::SphSolidCoupling> coupling_;
+  std::unique_ptr<sph::WcsphSolver> reference_;
+  double reference_time_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<CoupledFluid> make_sph_coupled_fluid(const Config& config, const Domain& domain,
+                                                     const dem::ParticleStore& solids,
+                                                     const SphCoupledOptions& options) {
+  return std::make_unique<SphCoupledFluid>(config, domain, solids, options);
+}
+
+}  // namespace laden::run
