@@ -24,7 +24,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   CoupledSimulation(const Config& config, const Domain& domain)
       : domain_(domain),
         method_(config.string("fluid.method")),
-        end_time_(config.real("case.end_time")) {
+        end_time_(config.real("case.end_time")),
+        reference_drag_(config.string("coupling.drag")) {
     if (method_ == "none") {
       dem_ = dem::make_solver(config, domain);
       return;
@@ -188,7 +189,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   double reference_fluid_volume() const override { return fluid_->reference_fluid_volume(); }
   double fluid_mass() const override { return fluid_->fluid_mass(); }
   double fluid_volume() const override { return fluid_->fluid_volume(); }
-  const coupling::DragLaw& drag() const override { return fluid_->drag(); }
+  const ReferenceDrag& drag() const override { return reference_drag_; }
   FluidProperties fluid() const override { return fluid_->properties(); }
   Vec3 gravity() const override { return fluid_gravity_; }
   const Domain& domain() const override { return domain_; }
@@ -206,6 +207,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   Domain domain_;
   std::string method_;
   double end_time_;
+  ReferenceDrag reference_drag_;
   coupling::CouplingSettings settings_;
   Vec3 fluid_gravity_;
   bool movable_ = false;

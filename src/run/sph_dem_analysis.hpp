@@ -42,7 +42,8 @@ class CoupledProbe {
   virtual double reference_fluid_volume() const = 0;  // sum V_a of the companion
   virtual double fluid_mass() const = 0;
   virtual double fluid_volume() const = 0;  // sum V_a (superficial volumes: includes the solids' share)
-  virtual const coupling::DragLaw& drag() const = 0;
+  // The reference implementation of coupling.drag, for analytic answers (reference_drag.hpp).
+  virtual const ReferenceDrag& drag() const = 0;
   virtual FluidProperties fluid() const = 0;
   virtual Vec3 gravity() const = 0;  // fluid.gravity
   virtual const Domain& domain() const = 0;

@@ -10,10 +10,12 @@ namespace laden::run {
 
 namespace {
 
-// Root of an increasing f on (0, hi]: hi doubles until f(hi) > 0, then bisection.
+// Root of an increasing f on (0, hi]: hi doubles until f(hi) > 0, then
+// bisection. NaN when f is (a drag law without a reference).
 template <class F>
 double increasing_root(F f) {
   double lo = 0.0, hi = 1e-3;
+  if (std::isnan(f(hi))) return NAN;
   while (f(hi) < 0.0) {
     lo = hi;
     hi *= 2.0;
@@ -28,7 +30,7 @@ double increasing_root(F f) {
 
 double sphere_volume_of(double diameter) { return std::numbers::pi / 6.0 * diameter * diameter * diameter; }
 
-double layers_drag(const coupling::DragLaw& drag, double diameter, const std::vector<SphereLayer>& layers,
+double layers_drag(const ReferenceDrag& drag, double diameter, const std::vector<SphereLayer>& layers,
                    double superficial_speed, const FluidProperties& fluid) {
   double total = 0.0;
   for (const auto& l : layers)
@@ -38,30 +40,24 @@ double layers_drag(const coupling::DragLaw& drag, double diameter, const std::ve
 
 }  // namespace
 
-double drag_over_fraction(const coupling::DragLaw& drag, double diameter, double fluid_fraction, double speed,
+double drag_over_fraction(const ReferenceDrag& drag, double diameter, double fluid_fraction, double speed,
                           const FluidProperties& fluid) {
-  coupling::DragInput in;
-  in.relative_velocity = Vec3{0.0, 0.0, speed};
-  in.diameter = diameter;
-  in.fluid_fraction = fluid_fraction;
-  in.fluid_density = fluid.density;
-  in.fluid_viscosity = fluid.viscosity;
-  return norm(drag.evaluate(in).force) / fluid_fraction;
+  return drag.force(diameter, fluid_fraction, speed, fluid) / fluid_fraction;
 }
 
-double analytic_terminal_velocity(const coupling::DragLaw& drag, double diameter, double solid_density,
+double analytic_terminal_velocity(const ReferenceDrag& drag, double diameter, double solid_density,
                                   double fluid_fraction, const FluidProperties& fluid) {
   const double weight = (solid_density - fluid.density) * sphere_volume_of(diameter) * fluid.gravity;
   return increasing_root([&](double v) { return drag_over_fraction(drag, diameter, fluid_fraction, v, fluid) - weight; });
 }
 
-double analytic_block_flow_velocity(const coupling::DragLaw& drag, double diameter,
+double analytic_block_flow_velocity(const ReferenceDrag& drag, double diameter,
                                     const std::vector<SphereLayer>& layers, double driving_force,
                                     const FluidProperties& fluid) {
   return increasing_root([&](double u) { return layers_drag(drag, diameter, layers, u, fluid) - driving_force; });
 }
 
-double analytic_block_settling_velocity(const coupling::DragLaw& drag, double diameter, double solid_density,
+double analytic_block_settling_velocity(const ReferenceDrag& drag, double diameter, double solid_density,
                                         const std::vector<SphereLayer>& layers, const FluidProperties& fluid) {
   double count = 0.0;
   for (const auto& l : layers) count += l.count;
@@ -69,7 +65,7 @@ double analytic_block_settling_velocity(const coupling::DragLaw& drag, double di
   return increasing_root([&](double v) { return layers_drag(drag, diameter, layers, v, fluid) - weight; });
 }
 
-SettlingCurve integrate_block_settling(const coupling::DragLaw& drag, double diameter, double solid_density,
+SettlingCurve integrate_block_settling(const ReferenceDrag& drag, double diameter, double solid_density,
                                        const std::vector<SphereLayer>& layers, const FluidProperties& fluid,
                                        double t_damp, double duration, double dt) {
   double count = 0.0;

@@ -30,7 +30,7 @@ namespace laden::run {
 namespace {
 
 // Sum over the layers of n_l |F_D(eps_l, U / eps_l)| / eps_l: the drag the fluid feels at superficial speed U.
-double layers_drag_at(const coupling::DragLaw& drag, double diameter, const std::vector<SphereLayer>& layers,
+double layers_drag_at(const ReferenceDrag& drag, double diameter, const std::vector<SphereLayer>& layers,
                       double speed, const FluidProperties& fluid) {
   double total = 0.0;
   for (const auto& l : layers)
@@ -39,7 +39,7 @@ double layers_drag_at(const coupling::DragLaw& drag, double diameter, const std:
 }
 
 // Time for U(t) from rest, (F / |g|) dU/dt = F - D(U) (RK4), to reach 99% of the steady U.
-double analytic_time_to_99_percent(const coupling::DragLaw& drag, double diameter,
+double analytic_time_to_99_percent(const ReferenceDrag& drag, double diameter,
                                    const std::vector<SphereLayer>& layers, double driving, double steady,
                                    const FluidProperties& fluid) {
   const double inertia = driving / fluid.gravity;
