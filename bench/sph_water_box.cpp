@@ -17,8 +17,8 @@
 #include <fstream>
 #include <string>
 
+#include "fluid_pair_list.hpp"
 #include "lattice.hpp"
-#include "neighbour_list.hpp"
 #include "wcsph_solver.hpp"
 
 using namespace laden;
@@ -113,12 +113,12 @@ BENCHMARK(BM_SphWaterBox)
 
 namespace {
 
-// One build of the fluid's pair list (NeighbourList::build) for the box.
-void BM_SphNeighbourListBuild(benchmark::State& state) {
+// One build of the fluid's pair list (FluidPairList::build) for the box.
+void BM_SphFluidPairListBuild(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   WaterBox box = water_box(state.range(0));
   const double h = 1.5 * 0.00533;
-  NeighbourList list(box.domain, 2.0 * h, box.parameters.neighbour_skin);
+  FluidPairList list(box.domain, 2.0 * h, box.parameters.neighbour_skin);
   const auto walls = walls_from_domain(box.domain);
   for (auto _ : state) list.build(box.particles.position, walls);
   state.counters["particles"] = static_cast<double>(box.particles.size());
@@ -127,7 +127,7 @@ void BM_SphNeighbourListBuild(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SphNeighbourListBuild)
+BENCHMARK(BM_SphFluidPairListBuild)
     ->ArgNames({"particles", "threads"})
     ->Args({21000, 1})
     ->Unit(benchmark::kMillisecond)

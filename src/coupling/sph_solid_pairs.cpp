@@ -41,7 +41,7 @@ void FluidSolidPairs::build(std::span<const Vec3> fluid, std::span<const Vec3> s
   const double reach = support_ + skin_, reach2 = reach * reach;
   CellList cells(domain_, reach);  // checks the periodic lengths
   // Cells of half the reach and their periodic shifts, the solids in cell
-  // order as coordinate arrays (as the fluid's NeighbourList::build).
+  // order as coordinate arrays (as the fluid's FluidPairList::build).
   CellList fine(domain_, 0.5 * reach);
   const bool stencil = fine.cell_stencil_fits(reach);
   if (stencil) fine.build(solid_reference_);

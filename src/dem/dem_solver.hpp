@@ -17,8 +17,8 @@
 
 #include "clumps.hpp"
 #include "contact_model.hpp"
+#include "contact_pair_list.hpp"
 #include "domain.hpp"
-#include "neighbour_list.hpp"
 #include "particle_store.hpp"
 #include "periodic_box.hpp"
 
@@ -66,7 +66,7 @@ class DemSolver {
   ParticleStore& particles() { return particles_; }
   const ParticleStore& particles() const { return particles_; }
   const ClumpSet& clumps() const { return clumps_; }
-  const NeighbourList& neighbours() const { return neighbours_; }
+  const ContactPairList& neighbours() const { return neighbours_; }
   const ContactModel& contact_model() const { return model_; }
   const SolverSettings& settings() const { return settings_; }
   const Domain& domain() const { return domain_; }
@@ -110,7 +110,7 @@ class DemSolver {
   SolverSettings settings_;
   ParticleStore particles_;
   ClumpSet clumps_;
-  NeighbourList neighbours_;
+  ContactPairList neighbours_;
   PeriodicBox box_;
   std::vector<double> pair_damping_, wall_damping_;  // c_n per candidate contact
   std::vector<double> wall_mu_;

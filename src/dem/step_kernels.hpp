@@ -15,8 +15,8 @@
 
 #include "contact_lanes.hpp"
 #include "contact_laws.hpp"
+#include "contact_pair_list.hpp"
 #include "domain.hpp"
-#include "neighbour_list.hpp"
 #include "particle_store.hpp"
 #include "periodic_box.hpp"
 
@@ -55,7 +55,7 @@ struct PairKernel {
   const Vec3* w;
   const double* radius;
 
-  PairKernel(const Normal& n, const Tangential& t, const PeriodicBox& b, double mu_, double dt, NeighbourList& list,
+  PairKernel(const Normal& n, const Tangential& t, const PeriodicBox& b, double mu_, double dt, ContactPairList& list,
              const std::vector<double>& pair_c, const std::vector<double>& wall_c, const std::vector<WallPlane>& walls,
              const std::vector<double>& wall_mu_, const ParticleStore& p)
       : normal(n), tangential(t), box(b), mu(mu_), dt_history(dt),
@@ -165,7 +165,7 @@ struct GatherKernel {
   double ambient_share = 0.0;  // (1 - xi) rho_amb
   std::size_t max_contacts;
 
-  GatherKernel(const NeighbourList& list, const ParticleStore& p, Vec3 gravity, std::size_t max_contacts_)
+  GatherKernel(const ContactPairList& list, const ParticleStore& p, Vec3 gravity, std::size_t max_contacts_)
       : contact_start(list.contact_start().data()), contact_code(list.contact_code().data()),
         pair_force(list.pair_force().data()), pair_cross(list.pair_n_cross_ft().data()),
         touching(list.touching().data()), wall_start(list.wall_start().data()),

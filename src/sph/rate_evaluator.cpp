@@ -19,7 +19,7 @@ void RateEvaluator::PairBatch::resize(std::size_t size) {
 }
 
 template <bool with_diffusion, bool with_gradient, class K>
-void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std::size_t n) {
+void RateEvaluator::pair_loop(const K& kernel_in, const FluidPairList& list, std::size_t n) {
   const int threads = omp_get_max_threads();
   thread_rates_.resize(threads);
   thread_start_.assign(threads + 1, n);
@@ -144,7 +144,7 @@ Vec3 solve_symmetric(const double m[6], const Vec3& G, int dimension) {
 
 }  // namespace
 
-void RateEvaluator::wall_loop(FluidParticles& p, const NeighbourList& list, const std::vector<WallSurface>& walls,
+void RateEvaluator::wall_loop(FluidParticles& p, const FluidPairList& list, const std::vector<WallSurface>& walls,
                               const GhostLattice& lattice) {
   const auto& contacts = list.wall_contacts();
   const auto& particles = list.wall_particles();
@@ -179,7 +179,7 @@ void RateEvaluator::wall_loop(FluidParticles& p, const NeighbourList& list, cons
   }
 }
 
-void RateEvaluator::evaluate(FluidParticles& p, const NeighbourList& list, const std::vector<WallSurface>& walls,
+void RateEvaluator::evaluate(FluidParticles& p, const FluidPairList& list, const std::vector<WallSurface>& walls,
                              const GhostLattice& lattice) {
   const std::size_t n = p.size();
   inputs_.resize(n);

@@ -13,10 +13,10 @@
 
 #include "domain.hpp"
 #include "equation_of_state.hpp"
+#include "fluid_pair_list.hpp"
 #include "fluid_particles.hpp"
 #include "ghost_lattice.hpp"
 #include "kernel.hpp"
-#include "neighbour_list.hpp"
 #include "pair_loop_context.hpp"
 #include "pair_terms.hpp"
 
@@ -38,7 +38,7 @@ class RateEvaluator {
  public:
   RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters);
 
-  void evaluate(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
+  void evaluate(FluidParticles& particles, const FluidPairList& list, const std::vector<WallSurface>& walls,
                 const GhostLattice& lattice);
   const RateParameters& parameters() const { return parameters_; }
   const Kernel& kernel() const { return kernel_; }
@@ -52,8 +52,8 @@ class RateEvaluator {
   };
 
   template <bool with_diffusion, bool with_gradient, class K>
-  void pair_loop(const K& kernel, const NeighbourList& list, std::size_t n);
-  void wall_loop(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,
+  void pair_loop(const K& kernel, const FluidPairList& list, std::size_t n);
+  void wall_loop(FluidParticles& particles, const FluidPairList& list, const std::vector<WallSurface>& walls,
                  const GhostLattice& lattice);
 
   Kernel kernel_;

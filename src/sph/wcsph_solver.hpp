@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "domain.hpp"
+#include "fluid_pair_list.hpp"
 #include "fluid_particles.hpp"
 #include "ghost_lattice.hpp"
 #include "kernel.hpp"
-#include "neighbour_list.hpp"
 #include "rate_evaluator.hpp"
 #include "stability_guard.hpp"
 #include "time_step.hpp"
@@ -51,7 +51,7 @@ class WcsphSolver {
   const FluidParticles& particles() const { return particles_; }
   // For a coupling: fluid fraction and external force per particle.
   FluidParticles& particles_for_coupling() { return particles_; }
-  const NeighbourList& neighbours() const { return list_; }
+  const FluidPairList& neighbours() const { return list_; }
   const std::vector<WallSurface>& walls() const { return walls_; }
   const Kernel& kernel() const { return kernel_; }
   const Domain& domain() const { return domain_; }
@@ -67,7 +67,7 @@ class WcsphSolver {
   std::vector<WallSurface> walls_;
   FluidParticles particles_;
   GhostLattice lattice_;
-  NeighbourList list_;
+  FluidPairList list_;
   RateEvaluator evaluator_;
   std::vector<Vec3> half_velocity_;
   std::vector<double> half_density_;

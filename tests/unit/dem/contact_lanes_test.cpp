@@ -34,8 +34,8 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 enum class Path { scalar, sse2, avx2 };
 
 PairSlots evaluate(Path path, const ContactModel& model, const Domain& domain, const ParticleStore& p,
-                   const NeighbourList& built, const std::vector<double>& damping, double mu, double dt) {
-  NeighbourList list = built;  // each path starts from the same stored springs
+                   const ContactPairList& built, const std::vector<double>& damping, double mu, double dt) {
+  ContactPairList list = built;  // each path starts from the same stored springs
   const std::vector<double> wall_c(list.wall_index().size(), 0.0), wall_mu(domain.walls.size(), mu);
   const PeriodicBox box(domain);
   model.visit([&](const auto& normal, const auto&, const auto& tangential) {
@@ -65,7 +65,7 @@ TEST(DemContactLanes, Sse2AndAvx2LanesGiveTheScalarBits) {
     spec.angular_velocity = Vec3{signed_unit(random), signed_unit(random), signed_unit(random)} * 20.0;
     p.add(spec);
   }
-  NeighbourList list(domain, 0.0004);
+  ContactPairList list(domain, 0.0004);
   list.rebuild(p, false);
   ASSERT_GT(list.pair_count(), 1000u);
   // Stored springs of random length and direction, some far beyond the

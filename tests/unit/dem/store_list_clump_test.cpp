@@ -40,14 +40,14 @@ TEST(DemParticleStore, AddDerivesMassAndInertiaAndPermuteKeepsRows) {
   EXPECT_THROW(p.add(sphere({}, {}, -1.0, 1.0)), std::invalid_argument);
 }
 
-TEST(DemNeighbourList, MatchesBruteForceWithPeriodicImagesAndKeepsHistories) {
+TEST(ContactPairList, MatchesBruteForceWithPeriodicImagesAndKeepsHistories) {
   const Domain domain = box({0, 0, 0}, {0.03, 0.03, 0.03}, "", "xy");
   ParticleStore p;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 0.03);
   for (int k = 0; k < 400; ++k) p.add(sphere({u(rng), u(rng), u(rng)}, {}, 0.0005 + 0.0005 * (k % 3), 1000.0));
   const double skin = 0.0003;
-  NeighbourList list(domain, skin);
+  ContactPairList list(domain, skin);
   list.rebuild(p, true);  // sorts the store by cell
   std::set<std::pair<std::int64_t, std::int64_t>> listed, brute;
   for (std::size_t i = 0; i + 1 < list.start().size(); ++i)
@@ -89,7 +89,7 @@ TEST(DemNeighbourList, MatchesBruteForceWithPeriodicImagesAndKeepsHistories) {
   EXPECT_GT(checked, brute.size() * 9 / 10);
 }
 
-TEST(DemNeighbourList, ExcludesMembersOfOneClumpAndFixedPairs) {
+TEST(ContactPairList, ExcludesMembersOfOneClumpAndFixedPairs) {
   const Domain domain = box({0, 0, 0}, {0.1, 0.1, 0.1});
   ParticleStore p;
   SphereSpec a = sphere({0.05, 0.05, 0.05}, {}, 0.002, 1000.0), b = a, c = a, d = a;
@@ -99,7 +99,7 @@ TEST(DemNeighbourList, ExcludesMembersOfOneClumpAndFixedPairs) {
   d.position = {0.023, 0.02, 0.02};
   c.fixed = d.fixed = true;
   for (const auto& s : {a, b, c, d}) p.add(s);
-  NeighbourList list(domain, 0.001);
+  ContactPairList list(domain, 0.001);
   list.rebuild(p, false);
   EXPECT_EQ(list.pair_count(), 0u);
 }

@@ -1,4 +1,4 @@
-#include "neighbour_list.hpp"
+#include "fluid_pair_list.hpp"
 
 #include <omp.h>
 
@@ -8,10 +8,10 @@
 
 namespace laden::sph {
 
-NeighbourList::NeighbourList(const Domain& domain, double support, double skin)
+FluidPairList::FluidPairList(const Domain& domain, double support, double skin)
     : domain_(domain), support_(support), skin_(skin) {}
 
-void NeighbourList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls) {
+void FluidPairList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls) {
   const std::size_t n = positions.size();
   ++version_;
   reference_.assign(positions.begin(), positions.end());
@@ -90,7 +90,7 @@ void NeighbourList::build(std::span<const Vec3> positions, const std::vector<Wal
   contact_start_.push_back(static_cast<std::uint32_t>(contacts_.size()));
 }
 
-bool NeighbourList::needs_rebuild(std::span<const Vec3> positions) const {
+bool FluidPairList::needs_rebuild(std::span<const Vec3> positions) const {
   if (positions.size() != reference_.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = positions.size();

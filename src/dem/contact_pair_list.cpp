@@ -1,4 +1,4 @@
-#include "neighbour_list.hpp"
+#include "contact_pair_list.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -16,7 +16,7 @@ bool may_touch(const ParticleStore& p, std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-void NeighbourList::rebuild(ParticleStore& p, bool sort) {
+void ContactPairList::rebuild(ParticleStore& p, bool sort) {
   const std::size_t n = p.size();
   double max_radius = 0.0;
   for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
@@ -104,7 +104,7 @@ void NeighbourList::rebuild(ParticleStore& p, bool sort) {
   ++rebuilds_;
 }
 
-void NeighbourList::build_derived() {
+void ContactPairList::build_derived() {
   const std::size_t n = start_.empty() ? 0 : start_.size() - 1;
   if (reverse_start_.size() != n + 1 || wall_start_.size() != n + 1) return;  // no list yet
   pair_owner_.resize(partner_.size());
@@ -125,7 +125,7 @@ void NeighbourList::build_derived() {
 }
 
 // Runs before the store is permuted: reads particle oi = new_to_old[i].
-void NeighbourList::build_wall_candidates(const ParticleStore& p) {
+void ContactPairList::build_wall_candidates(const ParticleStore& p) {
   const std::size_t n = new_to_old_.size();
   std::swap(old_wall_start_, wall_start_);
   std::swap(old_wall_index_, wall_index_);
@@ -156,14 +156,14 @@ void NeighbourList::build_wall_candidates(const ParticleStore& p) {
   for (std::size_t c = 0; c < candidates; ++c) wall_touching_[c] = wall_history_[c] == Vec3{} ? 0 : 1;
 }
 
-Vec3 NeighbourList::wall_history_of(std::uint32_t i, std::uint32_t wall) const {
+Vec3 ContactPairList::wall_history_of(std::uint32_t i, std::uint32_t wall) const {
   if (i + 1 >= wall_start_.size()) return {};
   for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c)
     if (wall_index_[c] == wall) return wall_history_[c];
   return {};
 }
 
-void NeighbourList::build_reverse(std::size_t n) {
+void ContactPairList::build_reverse(std::size_t n) {
   reverse_start_.assign(n + 1, 0);
   for (std::uint32_t j : partner_) ++reverse_start_[j + 1];
   for (std::size_t i = 0; i < n; ++i) reverse_start_[i + 1] += reverse_start_[i];
@@ -172,7 +172,7 @@ void NeighbourList::build_reverse(std::size_t n) {
   for (std::uint32_t k = 0; k < partner_.size(); ++k) reverse_pair_[counts_[partner_[k]]++] = k;
 }
 
-Vec3 NeighbourList::history_of(std::uint32_t a, std::uint32_t b) const {
+Vec3 ContactPairList::history_of(std::uint32_t a, std::uint32_t b) const {
   const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
   if (lo + 1 >= start_.size()) return {};
   for (std::uint32_t k = start_[lo]; k < start_[lo + 1]; ++k)

@@ -1,4 +1,4 @@
-// Verlet neighbour list with a skin for DEM contacts, built on the shared
+// The DEM's contact pair list: a Verlet list with a skin, built on the shared
 // spatial::CellList. It holds each candidate pair once (half list, j > i) with
 // its contact history (tangential displacement) and per-pair force output, so
 // the force loop runs over pairs without races and a per-particle gather sums
@@ -19,9 +19,9 @@
 
 namespace laden::dem {
 
-class NeighbourList {
+class ContactPairList {
  public:
-  NeighbourList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
+  ContactPairList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
 
   // Rebuilds the list from the current positions. With sort, the particle
   // store is reordered by cell first; new_to_old()/old_to_new() then describe

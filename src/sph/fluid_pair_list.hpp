@@ -19,9 +19,9 @@ struct WallContact {
   std::uint32_t wall;
 };
 
-class NeighbourList {
+class FluidPairList {
  public:
-  NeighbourList(const Domain& domain, double support, double skin);
+  FluidPairList(const Domain& domain, double support, double skin);
 
   // Builds pairs and wall contacts for these positions and remembers them.
   void build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls);
