@@ -1,6 +1,11 @@
 # One static library per module; each globs its own folder so modules can grow
-# without touching this file. Dependencies follow docs/architecture.md:
+# without touching this file. Dependencies follow the table "Modules and who may
+# know whom" in docs/architecture.md:
 # core <- spatial <- {dem, sph, fvm} <- coupling <- run <- app; io is used by run.
+# A module's include path is its own folder only; a dependant gets it through
+# the PUBLIC link below, so a module sees the headers of the modules it may
+# know and no others (tests/module_walls.py checks every include against the
+# table).
 function(laden_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -11,10 +16,10 @@ function(laden_module name)
   endif()
   get_target_property(kind laden_${name} TYPE)
   if(kind STREQUAL "INTERFACE_LIBRARY")
-    target_include_directories(laden_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+    target_include_directories(laden_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/${name})
     target_link_libraries(laden_${name} INTERFACE ${M_DEPS})
   else()
-    target_include_directories(laden_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+    target_include_directories(laden_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name})
     target_link_libraries(laden_${name} PUBLIC ${M_DEPS})
   endif()
 endfunction()

@@ -33,3 +33,13 @@ foreach(script ${cli_tests})
            COMMAND bash ${script} $<TARGET_FILE:laden> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# Source checks: each tests/source/*.py is run with the source folder as its
+# argument (module_walls.py: the include rule of docs/architecture.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB source_checks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/source/*.py)
+foreach(script ${source_checks})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME source.${name} COMMAND Python3::Interpreter ${script} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(source.${name} PROPERTIES LABELS source)
+endforeach()
