@@ -1,7 +1,7 @@
 // Declared case-file keys: type, default, allowed range and documentation.
-// Every module declares its own keys into one Schema; the Config is validated
-// against it, so an unknown key, a wrong type or an out-of-range value is an
-// InputError before anything runs.
+// Every key is declared into one Schema (by src/run/*_keys.cpp); the Config
+// is validated against it, so an unknown key, a wrong type or an out-of-range
+// value is an InputError before anything runs.
 #pragma once
 #include <cstdint>
 #include <limits>

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "config.hpp"
-#include "schema.hpp"
 #include "vec3.hpp"
 
 namespace laden::coupling {
@@ -52,8 +51,5 @@ class DragLawRegistry {
 
 // The registry with every law of this folder ("di_felice", "stokes").
 DragLawRegistry make_drag_law_registry();
-
-// coupling.drag (default "di_felice").
-void declare_drag_keys(Schema& schema);
 
 }  // namespace laden::coupling

@@ -27,10 +27,4 @@ DragLawRegistry make_drag_law_registry() {
   return registry;
 }
 
-void declare_drag_keys(Schema& schema) {
-  schema.string("coupling.drag", "di_felice",
-                "drag law: di_felice (eq:DiFelice with eq:DiFelice_DragCoef and eq:DeFelice_ksi) or stokes")
-      .one_of(make_drag_law_registry().names());
-}
-
 }  // namespace laden::coupling

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "coupling_keys.hpp"
+#include "coupling_settings.hpp"
 #include "domain.hpp"
 #include "drag_law.hpp"
 #include "fluid_particles.hpp"

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "coupling_keys.hpp"
+#include "coupling_settings.hpp"
 #include "domain.hpp"
 #include "kernel.hpp"
 #include "sph_solid_pairs.hpp"

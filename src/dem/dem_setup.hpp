@@ -1,7 +1,8 @@
-// Case-file keys of the solid phase (solids.*: particles, generators,
-// gravity) and of the DEM method (dem.*: contact model, time step, neighbour
-// list), and the builder that turns a validated Config into a DemSolver.
-// Every fluid method uses the same builder, so the DEM is defined once.
+// The builder that turns the solid phase's keys (solids.*: particles,
+// generators, gravity) and the DEM method's (dem.*: contact model, time step,
+// contact pair list) of a validated Config into a DemSolver; the keys are
+// declared in src/run/solids_keys.cpp. Every fluid method uses the same
+// builder, so the DEM is defined once.
 #pragma once
 #include <memory>
 
@@ -10,8 +11,6 @@
 #include "domain.hpp"
 
 namespace laden::dem {
-
-void declare_keys(Schema& schema);
 
 // The pieces a solver is built from; exposed for tests and for drivers that
 // adjust settings (e.g. the ambient density of a coupled run).

@@ -1,3 +1,5 @@
+// The case.* keys (read by the runner) and fluid.* (the fluid's physics,
+// read by both fluid methods' setups).
 #include "case_keys.hpp"
 
 namespace laden::run {

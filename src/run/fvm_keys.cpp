@@ -1,9 +1,8 @@
-// The fvm.* keys of a case file, and coupling.drag (the drag law of the
-// porous zone and of the coupled methods; declared here, once, for all).
-#include "drag_law.hpp"
-#include "fvm_simulation.hpp"
-#include "linear_solver.hpp"
+// The fvm.* keys of a case file (read by run's FVM setup, fvm_setup.cpp).
+// The porous zone's drag law is coupling.drag, declared in coupling_keys.cpp.
+#include "case_keys.hpp"
 #include "convection_scheme.hpp"
+#include "linear_solver.hpp"
 
 namespace laden::run {
 
@@ -57,8 +56,6 @@ void declare_fvm_keys(Schema& schema) {
   schema.vec3("fvm.porous_zone.hi", Vec3{}, "upper corner of the zone, m").optional();
   schema.real("fvm.porous_zone.fluid_fraction", 0.779, "fluid fraction eps of the zone").range(0.05, 1.0);
   schema.real("fvm.porous_zone.sphere_diameter", 0.004, "diameter of the spheres of the zone, m").positive();
-
-  coupling::declare_drag_keys(schema);
 }
 
 }  // namespace laden::run

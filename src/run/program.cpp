@@ -14,10 +14,12 @@ Schema full_schema() {
   Schema schema;
   declare_case_keys(schema);
   declare_domain_keys(schema);
-  declare_dem_keys(schema);
+  declare_solids_keys(schema);
   declare_sph_keys(schema);
+  declare_sph_analysis_keys(schema);
   declare_fvm_keys(schema);
-  declare_sph_dem_keys(schema);
+  declare_coupling_keys(schema);
+  declare_coupled_analysis_keys(schema);
   return schema;
 }
 

@@ -1,4 +1,4 @@
-// What the laden program knows: every module's keys and every fluid method.
+// What the laden program knows: every case key (case_keys.hpp) and every fluid method.
 #pragma once
 #include "schema.hpp"
 #include "simulation.hpp"

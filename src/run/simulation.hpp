@@ -12,6 +12,7 @@
 #include "checkpoint.hpp"
 #include "config.hpp"
 #include "domain.hpp"
+#include "former_key_functions.hpp"  // transitional, see there
 #include "output_dir.hpp"
 
 namespace laden::run {

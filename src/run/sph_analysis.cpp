@@ -11,14 +11,6 @@ const std::vector<std::string>& sph_analysis_names() {
   return names;
 }
 
-void declare_sph_analysis_keys(Schema& schema) {
-  schema.string("sph.analysis.kind", "none", "case analysis written at the end").one_of(sph_analysis_names());
-  schema.reals("sph.analysis.times", {}, "poiseuille: times of the velocity profiles, s");
-  schema.real("sph.analysis.steady_window", 0.1,
-              "cylinder_lattice: final fraction of the run over which steadiness is measured")
-      .range(0.0, 1.0);
-}
-
 std::unique_ptr<SphAnalysis> make_sph_analysis(const Config& config, const SphAnalysisContext& context) {
   const std::string& kind = config.string("sph.analysis.kind");
   if (kind == "none") return nullptr;

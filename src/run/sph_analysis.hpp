@@ -36,7 +36,6 @@ class SphAnalysis {
   virtual void load(io::CheckpointReader&) {}
 };
 
-void declare_sph_analysis_keys(Schema& schema);
 const std::vector<std::string>& sph_analysis_names();
 // nullptr for "none".
 std::unique_ptr<SphAnalysis> make_sph_analysis(const Config& config, const SphAnalysisContext& context);

@@ -64,7 +64,6 @@ class CoupledAnalysis {
   virtual void load(io::CheckpointReader&) {}
 };
 
-void declare_coupled_analysis_keys(Schema& schema);
 // nullptr for "none".
 std::unique_ptr<CoupledAnalysis> make_coupled_analysis(const Config& config, const Domain& domain);
 

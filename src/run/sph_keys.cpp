@@ -1,7 +1,7 @@
-// The sph.* keys of a case file.
+// The sph.* keys of a case file (read by run's SPH setup, sph_setup.cpp);
+// sph.analysis.* are with the other analyses in analysis_keys.cpp.
+#include "case_keys.hpp"
 #include "kernel.hpp"
-#include "sph_analysis.hpp"
-#include "sph_simulation.hpp"
 
 namespace laden::run {
 
@@ -69,8 +69,6 @@ void declare_sph_keys(Schema& schema) {
               "stop when |rho_bar/(eps rho0) - 1| exceeds this (exit code 3)")
       .positive();
   schema.real("sph.guard.max_speed_ratio", 1.0, "stop when a speed exceeds this times the sound speed").positive();
-
-  declare_sph_analysis_keys(schema);
 }
 
 }  // namespace laden::run

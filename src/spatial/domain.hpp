@@ -65,9 +65,10 @@ struct Domain {
   }
 };
 
-// Keys: case.dimension, domain.lo, domain.hi, domain.periodic, domain.walls and
-// the [[walls]] array (face or point/normal, fluid condition, velocity, friction).
-void declare_domain_keys(Schema& schema);
+// The container of a case from its keys case.dimension, domain.* and the
+// [[walls]] array (declared in src/run/domain_keys.cpp).
 Domain domain_from_config(const Config& config);
+// The fluid conditions of a wall ("no-slip", "free-slip", "open").
+const std::vector<std::string>& wall_kind_names();
 
 }  // namespace laden

@@ -54,11 +54,10 @@ TEST(DiFeliceDrag, FiniteAtRestAndLinearInTheStokesLimit) {
 
 TEST(DragRegistry, ChoosesByNameAndListsNamesOnError) {
   const DragLawRegistry registry = make_drag_law_registry();
-  Schema schema;
-  declare_drag_keys(schema);
+  const Schema schema;  // the laws read no keys; coupling.drag is declared by run
   const Config config = Config::parse("", "test", {}, schema);
   EXPECT_EQ(registry.make("di_felice", config)->name(), "di_felice");
-  EXPECT_EQ(registry.make(config.string("coupling.drag"), config)->name(), "di_felice");
+  EXPECT_EQ(registry.make("stokes", config)->name(), "stokes");
   try {
     registry.make("ergun", config);
     FAIL() << "expected InputError";

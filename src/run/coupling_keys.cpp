@@ -1,8 +1,15 @@
-#include "coupling_keys.hpp"
+// The coupling's keys: coupling.drag (a law of coupling::make_drag_law_registry)
+// and coupling.* (read by coupling::coupling_settings_from_config,
+// src/coupling/coupling_settings.cpp).
+#include "case_keys.hpp"
+#include "drag_law.hpp"
 
-namespace laden::coupling {
+namespace laden::run {
 
 void declare_coupling_keys(Schema& s) {
+  s.string("coupling.drag", "di_felice",
+           "drag law: di_felice (eq:DiFelice with eq:DiFelice_DragCoef and eq:DeFelice_ksi) or stokes")
+      .one_of(coupling::make_drag_law_registry().names());
   s.string("coupling.mode", "two-way",
            "two-way: the fluid feels eps and the reaction of F_int; one-way: the fluid sees eps = 1 and no source")
       .one_of({"one-way", "two-way"});
@@ -28,22 +35,4 @@ void declare_coupling_keys(Schema& s) {
             "density starts at eps rho_f (the paper's porous-block initialisation)");
 }
 
-CouplingSettings coupling_settings_from_config(const Config& config, double smoothing_length) {
-  CouplingSettings c;
-  c.mode = config.string("coupling.mode") == "one-way" ? CouplingMode::one_way : CouplingMode::two_way;
-  const auto& correction = config.string("coupling.wall_correction");
-  c.wall_correction = correction == "product" ? WallCorrection::product
-                      : correction == "none"  ? WallCorrection::none
-                                              : WallCorrection::nearest;
-  c.min_fluid_fraction = config.real("coupling.min_fluid_fraction");
-  c.release_time = config.real("coupling.release_time");
-  c.fluid_gravity_time = config.real("coupling.fluid_gravity_time");
-  c.pair_skin = config.real("coupling.pair_skin") * smoothing_length;
-  c.fraction_matched_fill = config.boolean("coupling.fraction_matched_fill");
-  c.kernel = config.string("coupling.kernel");
-  return c;
-}
-
-std::string to_string(CouplingMode mode) { return mode == CouplingMode::one_way ? "one-way" : "two-way"; }
-
-}  // namespace laden::coupling
+}  // namespace laden::run

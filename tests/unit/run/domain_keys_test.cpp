@@ -1,5 +1,8 @@
+// The container from its keys: domain_from_config (src/spatial) on a Config
+// validated against the domain keys run declares.
 #include <gtest/gtest.h>
 
+#include "case_keys.hpp"
 #include "domain.hpp"
 #include "errors.hpp"
 
@@ -8,7 +11,7 @@ namespace {
 
 Domain parse(const std::string& text) {
   Schema schema;
-  declare_domain_keys(schema);
+  run::declare_domain_keys(schema);
   return domain_from_config(Config::parse(text, "case.toml", {}, schema));
 }
 

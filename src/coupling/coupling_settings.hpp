@@ -1,6 +1,6 @@
-// Case-file keys of the fluid-solid coupling, coupling.* (shared by both
-// fluid methods; the drag law's key coupling.drag is declared with the drag
-// registry in drag_law.hpp), and the settings they make.
+// The settings of the fluid-solid coupling, made from the coupling.* keys
+// of a case (shared by both fluid methods; the keys are declared in
+// src/run/coupling_keys.cpp).
 //   coupling.mode   "two-way": the fluid sees eps (eq:state) and the reaction
 //                   of F_int (eq:f_int_S-F); "one-way": the fluid sees eps = 1
 //                   and no source, the solids still feel the fluid (the
@@ -9,7 +9,6 @@
 #include <string>
 
 #include "config.hpp"
-#include "schema.hpp"
 
 namespace laden::coupling {
 
@@ -31,7 +30,6 @@ struct CouplingSettings {
   std::string kernel;               // kernel of W_ai; empty: the fluid's kernel
 };
 
-void declare_coupling_keys(Schema& schema);
 // pair_skin is given in units of the smoothing length h.
 CouplingSettings coupling_settings_from_config(const Config& config, double smoothing_length);
 std::string to_string(CouplingMode mode);

@@ -1,0 +1,23 @@
+#include "coupling_settings.hpp"
+
+namespace laden::coupling {
+
+CouplingSettings coupling_settings_from_config(const Config& config, double smoothing_length) {
+  CouplingSettings c;
+  c.mode = config.string("coupling.mode") == "one-way" ? CouplingMode::one_way : CouplingMode::two_way;
+  const auto& correction = config.string("coupling.wall_correction");
+  c.wall_correction = correction == "product" ? WallCorrection::product
+                      : correction == "none"  ? WallCorrection::none
+                                              : WallCorrection::nearest;
+  c.min_fluid_fraction = config.real("coupling.min_fluid_fraction");
+  c.release_time = config.real("coupling.release_time");
+  c.fluid_gravity_time = config.real("coupling.fluid_gravity_time");
+  c.pair_skin = config.real("coupling.pair_skin") * smoothing_length;
+  c.fraction_matched_fill = config.boolean("coupling.fraction_matched_fill");
+  c.kernel = config.string("coupling.kernel");
+  return c;
+}
+
+std::string to_string(CouplingMode mode) { return mode == CouplingMode::one_way ? "one-way" : "two-way"; }
+
+}  // namespace laden::coupling

@@ -1,0 +1,28 @@
+// The container's keys: case.dimension, domain.* and [[walls]] (read by
+// domain_from_config, src/spatial/domain.cpp).
+#include "case_keys.hpp"
+#include "domain.hpp"
+
+namespace laden::run {
+
+void declare_domain_keys(Schema& schema) {
+  schema.integer("case.dimension", 3, "2 (x-y plane) or 3").range(2, 3);
+  schema.vec3("domain.lo", "lower corner of the container, m");
+  schema.vec3("domain.hi", "upper corner of the container, m");
+  schema.strings("domain.periodic", {}, "periodic axes, e.g. [\"x\", \"z\"]").one_of({"x", "y", "z"});
+  schema.string("domain.walls", "no-slip", "condition on every non-periodic face not listed in [[walls]]")
+      .one_of(wall_kind_names());
+  schema.table_array("walls", "wall planes: a box face to change, or an extra plane (point, normal)");
+  schema.string("walls[].face", "", "box face: xlo, xhi, ylo, yhi, zlo, zhi; empty for an extra plane")
+      .one_of({"", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"});
+  schema.string("walls[].name", "", "name used in messages and output");
+  schema.vec3("walls[].point", Vec3{}, "a point on an extra plane, m");
+  schema.vec3("walls[].normal", Vec3{}, "normal of an extra plane, pointing into the fluid");
+  schema.string("walls[].fluid", "no-slip", "fluid condition").one_of(wall_kind_names());
+  schema.vec3("walls[].velocity", Vec3{}, "tangential wall velocity u_bc, m/s");
+  schema.real("walls[].friction", 0.0, "DEM Coulomb friction with this wall; default: dem.wall_friction")
+      .non_negative()
+      .optional();
+}
+
+}  // namespace laden::run

@@ -1,0 +1,74 @@
+// The solid phase's keys, solids.*, and the DEM method's, dem.* (read by
+// dem::setup_from_config, src/dem/dem_setup.cpp).
+#include "case_keys.hpp"
+#include "contact_model.hpp"
+
+namespace laden::run {
+
+void declare_solids_keys(Schema& s) {
+  // Solid phase: physics shared by every fluid method.
+  s.real("solids.diameter", 0.004, "default sphere diameter d, m (the paper's spheres: 0.004)").positive();
+  s.real("solids.density", 1200.0, "default solid density rho_s, kg/m^3 (the paper: 1200)").positive();
+  s.vec3("solids.gravity", Vec3{0.0, 0.0, -9.81}, "gravitational acceleration g on the solids, m/s^2");
+  s.real("solids.t_damp", 0.0, "gravity ramp time t_damp of eq:t_damp, s; 0: full gravity from the start")
+      .non_negative();
+  s.real("solids.ambient_density", 0.0,
+         "rho_amb of eq:f_g_damping for DEM alone, kg/m^3 (coupled runs use fluid.density)")
+      .non_negative();
+
+  s.table_array("solids.blocks", "lattice blocks of spheres (the paper's porous block: 21 x 21 x 10)");
+  s.vec3("solids.blocks[].origin", "centre of the first sphere (lowest x, y, z), m");
+  s.reals("solids.blocks[].counts", {1.0, 1.0, 1.0}, "number of spheres along x, y, z").size(3);
+  s.real("solids.blocks[].spacing", "centre distance of neighbouring spheres, m; default: the diameter")
+      .positive()
+      .optional();
+  s.real("solids.blocks[].diameter", "sphere diameter, m; default: solids.diameter").positive().optional();
+  s.real("solids.blocks[].density", "solid density, kg/m^3; default: solids.density").positive().optional();
+  s.vec3("solids.blocks[].velocity", Vec3{}, "initial velocity, m/s");
+  s.vec3("solids.blocks[].angular_velocity", Vec3{}, "initial angular velocity (of the clump, or of each sphere), 1/s");
+  s.boolean("solids.blocks[].clump", false, "the block is one rigid clump");
+  s.boolean("solids.blocks[].fixed", false, "the spheres never move");
+  s.real("solids.blocks[].jitter", 0.0, "random offset of each sphere, fraction of the gap between spheres")
+      .range(0.0, 1.0);
+  s.integer("solids.blocks[].seed", 1, "random seed of the jitter").non_negative();
+
+  s.table_array("solids.spheres", "single spheres");
+  s.vec3("solids.spheres[].position", "centre, m");
+  s.vec3("solids.spheres[].velocity", Vec3{}, "initial velocity, m/s");
+  s.vec3("solids.spheres[].angular_velocity", Vec3{}, "initial angular velocity, 1/s");
+  s.real("solids.spheres[].diameter", "diameter, m; default: solids.diameter").positive().optional();
+  s.real("solids.spheres[].density", "density, kg/m^3; default: solids.density").positive().optional();
+  s.boolean("solids.spheres[].fixed", false, "the sphere never moves");
+  s.integer("solids.spheres[].clump", -1, "spheres with the same clump number >= 0 form one rigid clump")
+      .at_least(-1);
+
+  // DEM method.
+  s.string("dem.normal_model", "linear", "normal contact model").one_of(dem::normal_models().names());
+  s.string("dem.damping_model", "restitution", "normal damping model").one_of(dem::damping_models().names());
+  s.string("dem.tangential_model", "linear_coulomb", "tangential contact model")
+      .one_of(dem::tangential_models().names());
+  s.real("dem.kn", "normal stiffness k_n, N/m; or give dem.collision_time").positive().optional();
+  s.real("dem.collision_time", "contact time t_c of two solids.diameter spheres, s; k_n is derived from it")
+      .positive()
+      .optional();
+  s.real("dem.restitution", 0.5, "restitution coefficient e (damping_model = restitution)").range(1e-6, 1.0);
+  s.real("dem.gamma_n", 0.0, "normal damping rate gamma_n, 1/s, force m_eff gamma_n v_n (damping_model = viscous)")
+      .non_negative();
+  s.real("dem.kt", "tangential stiffness k_t, N/m; default: 2/7 k_n").positive().optional();
+  s.real("dem.tangential_damping", 0.5, "tangential damping coefficient as a fraction of the normal one")
+      .non_negative();
+  s.real("dem.friction", 0.5, "Coulomb friction coefficient mu between spheres").non_negative();
+  s.real("dem.wall_friction", "Coulomb friction with walls; default: dem.friction (walls[].friction overrides)")
+      .non_negative()
+      .optional();
+  s.real("dem.time_step", "DEM time step, s; default: dem.time_step_fraction of the contact time")
+      .positive()
+      .optional();
+  s.real("dem.time_step_fraction", 0.02, "time step as a fraction of the contact time t_c").range(1e-4, 0.2);
+  s.real("dem.neighbour_skin", 0.1, "neighbour-list skin as a fraction of solids.diameter").range(0.0, 2.0);
+  s.integer("dem.max_contacts", 32, "most contacts a sphere may have before the run stops").at_least(1);
+  s.integer("dem.sort_interval", 1, "sort spheres by cell every N neighbour-list rebuilds; 0: never")
+      .non_negative();
+}
+
+}  // namespace laden::run
