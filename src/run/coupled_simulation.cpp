@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "coupling_keys.hpp"
+#include "coupling_settings.hpp"
 #include "coupled_fluid.hpp"
 #include "dem_setup.hpp"
 #include "dem_state_io.hpp"

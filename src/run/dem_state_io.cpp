@@ -12,7 +12,6 @@
 
 namespace laden::run {
 
-void declare_dem_keys(Schema& schema) { dem::declare_keys(schema); }
 
 namespace {
 

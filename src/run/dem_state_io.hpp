@@ -12,9 +12,6 @@
 
 namespace laden::run {
 
-// Declares every solids.* and dem.* key (see src/dem/dem_setup.cpp).
-void declare_dem_keys(Schema& schema);
-
 // Checkpoint of a DEM solver. load throws InputError when the checkpoint's
 // sphere count differs from the case.
 void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver);

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "coupling_keys.hpp"
+#include "coupling_settings.hpp"
 #include "csv_writer.hpp"
 #include "fvm_checkpoint.hpp"
 #include "fvm_dem_case_records.hpp"

@@ -2,11 +2,8 @@
 
 #include "case_keys.hpp"
 #include "coupled_simulation.hpp"
-#include "coupling_keys.hpp"
-#include "dem_state_io.hpp"
 #include "domain.hpp"
 #include "fvm_simulation.hpp"
-#include "sph_dem_analysis.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::run {
@@ -15,10 +12,11 @@ Schema full_schema() {
   Schema schema;
   declare_case_keys(schema);
   declare_domain_keys(schema);
-  declare_dem_keys(schema);
+  declare_solids_keys(schema);
   declare_sph_keys(schema);
+  declare_sph_analysis_keys(schema);
   declare_fvm_keys(schema);
-  coupling::declare_coupling_keys(schema);
+  declare_coupling_keys(schema);
   declare_coupled_analysis_keys(schema);
   return schema;
 }

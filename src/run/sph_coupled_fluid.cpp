@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "coupling_keys.hpp"
+#include "coupling_settings.hpp"
 #include "sph_checkpoint.hpp"
 #include "sph_coupling.hpp"
 #include "sph_dem_analysis.hpp"

@@ -1,16 +1,13 @@
-// fluid.method = "sph": the weakly compressible SPH fluid (alone, until the
-// coupling adds solids) as a run::Simulation, with the case analyses of the
-// paper's SPH validation tests chosen by sph.analysis.kind.
+// fluid.method = "sph" without solids: the weakly compressible SPH fluid
+// alone as a run::Simulation, with the case analyses of the paper's SPH
+// validation tests chosen by sph.analysis.kind. A case with solids runs in
+// the coupled simulation (coupled_simulation.hpp) instead.
 #pragma once
 #include <memory>
 
 #include "simulation.hpp"
 
 namespace laden::run {
-
-// Declares every sph.* key (method parameters, fill boxes, cylinders,
-// settling, guards, analyses). Reads, never declares, case.* and fluid.*.
-void declare_sph_keys(Schema& schema);
 
 std::unique_ptr<Simulation> make_sph_simulation(const Config& config, const Domain& domain, io::OutputDir& out);
 
