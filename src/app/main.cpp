@@ -62,7 +62,12 @@ int run_case(const CaseOptions& options, const std::string& out_option, int thre
   run_options.case_name = name;
   run_options.version = LADEN_VERSION;
   run_options.threads = omp_get_max_threads();
-  if (!restart.empty()) run_options.restart = fs::path(restart);
+  if (!restart.empty()) {
+    run_options.restart = fs::path(restart);
+    // A checkpoint that is truncated, corrupted, of another format or of
+    // another case is bad input: said before anything is written.
+    run::open_restart_checkpoint(restart, config, name);
+  }
   std::ofstream(out.file("case.resolved.toml")) << config.resolved_toml();
   out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), output in {}", LADEN_VERSION, name, options.file,
                       run_options.threads, out_path.string()));

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "case_identity.hpp"
 #include "csv_writer.hpp"
 #include "errors.hpp"
 #include "vtk_writer.hpp"
@@ -66,27 +69,34 @@ class RunLoop {
 
   int run() {
     const auto start = Clock::now();
+    // A checkpoint that does not fit is bad input (exit 2): the run has not started.
     if (options_.restart) restore(*options_.restart);
-    open_series();
-    if (!options_.restart) {
-      sample_series();
-      write_frame();
-    }
-    series_.advance_past(sim_.time());
-    frames_.advance_past(sim_.time());
-    checkpoints_.advance_past(sim_.time());
-    announce_next_checkpoint();
-
-    const double t_start = sim_.time();
-    const std::uint64_t steps_start = sim_.step_count();
-    auto last_progress = start;
-    bool frame_now = false;
-    const double end = sim_.end_time();
+    // From here on every failure writes a failed summary: exit 3 for a
+    // numerical failure, 1 for anything else (never 2).
     try {
+      open_series();
+      if (!options_.restart) {
+        sample_series();
+        write_frame();
+      }
+      series_.advance_past(sim_.time());
+      frames_.advance_past(sim_.time());
+      checkpoints_.advance_past(sim_.time());
+      // The state the run starts from: a run that fails before its first
+      // checkpoint interval still leaves a good checkpoint to restart from.
+      write_checkpoint();
+      announce_next_checkpoint();
+
+      const double t_start = sim_.time();
+      const std::uint64_t steps_start = sim_.step_count();
+      auto last_progress = start;
+      bool frame_now = false;
+      const double end = sim_.end_time();
       while (sim_.time() < end - 1e-12 * end && !sim_.done()) {
         sim_.advance();
         if (!std::isfinite(sim_.time()))
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
+        watch_unconverged_solves();
         sim_.observe(out_);
         if (series_.due(sim_.time())) {
           sample_series();
@@ -108,23 +118,21 @@ class RunLoop {
           progress(start, now, t_start, steps_start);
         }
       }
-    } catch (const NumericalError& e) {
+      if (!frame_now) write_frame();
+      write_checkpoint();
+      nlohmann::json results = nlohmann::json::object();
+      sim_.finish(out_, results);
       series_file_->flush();
-      out_.log(fmt::format("numerical failure at t = {:.6g} s, step {}: {}", sim_.time(), sim_.step_count(),
-                           e.what()));
-      out_.log("the last good checkpoint is " + out_.file("checkpoint.bin").string());
-      write_summary(start, "failed", e.what(), nullptr);
-      return exit_code::numerical_failure;
+      progress(start, Clock::now(), t_start, steps_start);
+      digest_ = state_digest();
+      write_summary(start, "completed", nullptr, &results);
+      return exit_code::ok;
+    } catch (const NumericalError& e) {
+      return fail(start, {exit_code::numerical_failure, "numerical", e.what()});
+    } catch (const std::exception& e) {
+      // An InputError here is a check that should have run before the start: internal.
+      return fail(start, {exit_code::internal, "internal", e.what()});
     }
-    if (!frame_now) write_frame();
-    write_checkpoint();
-    nlohmann::json results = nlohmann::json::object();
-    sim_.finish(out_, results);
-    series_file_->flush();
-    progress(start, Clock::now(), t_start, steps_start);
-    digest_ = state_digest();
-    write_summary(start, "completed", "", &results);
-    return exit_code::ok;
   }
 
  private:
@@ -136,12 +144,14 @@ class RunLoop {
   void open_series() {
     auto columns = sim_.series_columns();
     columns.insert(columns.begin(), "t");
+    if (sim_.unconverged_solves()) columns.push_back("unconverged_solves");
     series_file_ = std::make_unique<io::CsvWriter>(out_.file("series.csv"), columns);
   }
 
   void sample_series() {
     auto values = sim_.series_values();
     values.insert(values.begin(), sim_.time());
+    if (const auto solves = sim_.unconverged_solves()) values.push_back(double(solves->total));
     series_file_->row(values);
   }
 
@@ -156,7 +166,7 @@ class RunLoop {
   }
 
   void write_checkpoint() {
-    io::CheckpointWriter writer(out_.file("checkpoint.bin"));
+    io::CheckpointWriter writer(out_.file("checkpoint.bin"), case_identity(config_));
     writer.tag("laden-checkpoint");
     writer.text(options_.case_name);
     writer.value(frame_);
@@ -165,34 +175,23 @@ class RunLoop {
     writer.value(checkpoints_.next);
     sim_.save(writer);
     writer.commit();
+    checkpoint_time_ = sim_.time();
+    checkpoint_step_ = sim_.step_count();
   }
 
   // FNV-1a digest of the simulation's saved state: two runs with the same digest
-  // ended in bit-identical states (used by the restart test).
+  // ended in bit-identical states (used by the restart test). Over the state
+  // alone, framed as checkpoint format 1 framed it, so digests stay comparable
+  // with those of earlier runs.
   std::string state_digest() {
-    const auto file = out_.file("state.digest.tmp");
-    {
-      io::CheckpointWriter writer(file);
-      sim_.save(writer);
-      writer.commit();
-    }
-    std::ifstream in(file, std::ios::binary);
-    std::uint64_t hash = 1469598103934665603ULL;
-    for (char c; in.get(c);) {
-      hash ^= static_cast<unsigned char>(c);
-      hash *= 1099511628211ULL;
-    }
-    std::filesystem::remove(file);
-    return fmt::format("{:016x}", hash);
+    auto writer = io::CheckpointWriter::digest_only();
+    sim_.save(writer);
+    writer.commit();
+    return fmt::format("{:016x}", writer.state_digest());
   }
 
   void restore(const std::filesystem::path& file) {
-    io::CheckpointReader reader(file);
-    reader.tag("laden-checkpoint");
-    const std::string name = reader.text();
-    if (name != options_.case_name)
-      throw InputError(fmt::format("--restart {}: checkpoint of case '{}', expected '{}'", file.string(), name,
-                                   options_.case_name));
+    io::CheckpointReader reader = open_restart_checkpoint(file, config_, options_.case_name);
     frame_ = reader.value<int>();
     series_.next = reader.value<std::uint64_t>();
     frames_.next = reader.value<std::uint64_t>();
@@ -201,6 +200,45 @@ class RunLoop {
     reader.tag("end");
     out_.log(fmt::format("restarted from {} at t = {:.9g} s, step {}", file.string(), sim_.time(),
                          sim_.step_count()));
+  }
+
+  // Counts the linear solves that did not converge (FVM): a warning in the
+  // log for each step that has one, the first max_logged_warnings of them.
+  void watch_unconverged_solves() {
+    const auto solves = sim_.unconverged_solves();
+    if (!solves || solves->total == unconverged_seen_) return;
+    unconverged_seen_ = solves->total;
+    ++unconverged_warnings_;
+    if (unconverged_warnings_ <= max_logged_warnings)
+      out_.log(fmt::format("warning: step {}: {} (unconverged linear solves so far: {})", sim_.step_count(),
+                           solves->last, solves->total));
+    if (unconverged_warnings_ == max_logged_warnings)
+      out_.log(fmt::format("warning: {} steps with unconverged solves; further ones are counted in series.csv "
+                           "and summary.json (unconverged_solves), not logged",
+                           max_logged_warnings));
+  }
+
+  struct Failure {
+    int exit_code;
+    std::string kind;  // "numerical" or "internal"
+    std::string reason;
+  };
+
+  int fail(Clock::time_point start, const Failure& failure) {
+    if (series_file_) series_file_->flush();
+    out_.log(fmt::format("{} failure at t = {:.6g} s, step {}: {}", failure.kind, sim_.time(), sim_.step_count(),
+                         failure.reason));
+    if (checkpoint_step_)
+      out_.log(fmt::format("the last good checkpoint is {} (t = {:.9g} s, step {})",
+                           out_.file("checkpoint.bin").string(), *checkpoint_time_, *checkpoint_step_));
+    else
+      out_.log("no checkpoint was written");
+    try {
+      write_summary(start, "failed", &failure, nullptr);
+    } catch (const std::exception& e) {
+      out_.log(std::string("could not write summary.json: ") + e.what());
+    }
+    return failure.exit_code;
   }
 
   void progress(Clock::time_point start, Clock::time_point now, double t_start, std::uint64_t steps_start) {
@@ -215,12 +253,18 @@ class RunLoop {
              !options_.quiet);
   }
 
-  void write_summary(Clock::time_point start, const std::string& status, const std::string& message,
+  void write_summary(Clock::time_point start, const std::string& status, const Failure* failure,
                      const nlohmann::json* results) {
     nlohmann::json summary;
     summary["case"] = options_.case_name;
     summary["status"] = status;
-    if (!message.empty()) summary["error"] = message;
+    if (failure) {
+      summary["reason"] = failure->reason;
+      summary["failure"] = failure->kind;
+      summary["exit_code"] = failure->exit_code;
+      if (checkpoint_step_)
+        summary["checkpoint"] = {{"file", "checkpoint.bin"}, {"time", *checkpoint_time_}, {"step", *checkpoint_step_}};
+    }
     summary["laden_version"] = options_.version;
     summary["fluid_method"] = config_.string("fluid.method");
     summary["threads"] = options_.threads;
@@ -228,6 +272,7 @@ class RunLoop {
     summary["steps"] = sim_.step_count();
     summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (options_.restart) summary["restarted_from"] = options_.restart->string();
+    if (const auto solves = sim_.unconverged_solves()) summary["unconverged_solves"] = solves->total;
     if (!digest_.empty()) summary["state_digest"] = digest_;
     summary["results"] = results ? *results : nlohmann::json::object();
     summary["parameters"] = parameters_json(config_);
@@ -242,11 +287,39 @@ class RunLoop {
   double progress_interval_ = 2.0;
   int frame_ = 0;
   std::string digest_;
+  std::optional<double> checkpoint_time_;  // of the last checkpoint written
+  std::optional<std::uint64_t> checkpoint_step_;
+  static constexpr int max_logged_warnings = 20;
+  std::uint64_t unconverged_seen_ = 0;
+  int unconverged_warnings_ = 0;
   std::unique_ptr<io::CsvWriter> series_file_;
   std::map<std::string, io::PvdCollection> collections_;
 };
 
 }  // namespace
+
+io::CheckpointReader open_restart_checkpoint(const std::filesystem::path& file, const Config& config,
+                                             const std::string& case_name) {
+  io::CheckpointReader reader(file);  // truncated, corrupted, another format version
+  reader.tag("laden-checkpoint");
+  const std::string name = reader.text();
+  if (name != case_name)
+    throw InputError(fmt::format("--restart {}: checkpoint of case '{}', expected '{}'", file.string(), name,
+                                 case_name));
+  const std::string identity = case_identity(config);
+  io::Fnv1a64 hash;
+  hash.add(identity.data(), identity.size());
+  if (reader.identity_hash() != hash.value()) {
+    const auto differences = identity_differences(reader.identity(), identity);
+    throw InputError(fmt::format(
+        "--restart {}: the checkpoint is of another case (identity {:016x}, this case {:016x}): {}; only "
+        "run-control keys ({}) may differ on a restart",
+        file.string(), reader.identity_hash(), hash.value(),
+        differences.empty() ? std::string("its keys differ") : fmt::format("{}", fmt::join(differences, ", ")),
+        fmt::join(run_control_keys(), ", ")));
+  }
+  return reader;
+}
 
 int run_to_end(Simulation& simulation, const Config& config, io::OutputDir& out, const RunOptions& options) {
   RunLoop loop(simulation, config, out, options);

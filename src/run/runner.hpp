@@ -17,9 +17,17 @@ struct RunOptions {
   bool quiet = false;                            // no progress lines on stdout
 };
 
-// Runs to the end time. Returns an exit code: ok, or numerical_failure after a
-// NumericalError (the last good checkpoint is left in place). Throws InputError
-// for a checkpoint that does not fit the case.
+// Runs to the end time. Returns an exit code: ok; numerical_failure after a
+// NumericalError, internal after any other error once the run has started
+// (both write summary.json with status "failed", the reason and the exit code,
+// and leave the last good checkpoint, at the latest the one of the start).
+// Throws InputError, before anything is run, for a checkpoint that does not fit.
 int run_to_end(Simulation& simulation, const Config& config, io::OutputDir& out, const RunOptions& options);
+
+// Opens a checkpoint to continue `config` from and reads its run header up to
+// the case name: InputError when it is truncated, corrupted, of another format
+// version, of another case name or of another case (identity: case_identity).
+io::CheckpointReader open_restart_checkpoint(const std::filesystem::path& file, const Config& config,
+                                             const std::string& case_name);
 
 }  // namespace laden::run

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "config.hpp"
 #include "domain.hpp"
 #include "output_dir.hpp"
+#include "unconverged_solves.hpp"
 
 namespace laden::run {
 
@@ -43,6 +45,11 @@ class Simulation {
   virtual bool done() const { return false; }
   // Called after every step, for case analyses that sample at set times.
   virtual void observe(io::OutputDir&) {}
+  // Linear solves that ended above their tolerance, for a method that has
+  // linear solvers (FVM: the FvmSolver's unconverged_solves()); nullopt for one
+  // without. The runner then adds the column unconverged_solves (the running
+  // total) to series.csv and the total to summary.json, and logs a warning.
+  virtual std::optional<UnconvergedSolves> unconverged_solves() const { return std::nullopt; }
   virtual void save(io::CheckpointWriter& out) const = 0;
   virtual void load(io::CheckpointReader& in) = 0;
   // Final results: writes profiles, fills the "results" object of summary.json.

@@ -52,11 +52,11 @@ class Oscillator : public Simulation {
   std::uint64_t steps_ = 0;
 };
 
-Config case_config(double end_time) {
+Config case_config(double end_time, const std::vector<std::string>& overrides = {}) {
   Schema schema;
   declare_case_keys(schema);
   return Config::parse("[case]\nend_time = " + std::to_string(end_time) + "\ncheckpoint_interval = 0.25\n",
-                       "case.toml", {}, schema);
+                       "case.toml", overrides, schema);
 }
 
 std::filesystem::path fresh(const std::string& name) {
@@ -108,8 +108,109 @@ TEST(Runner, FailureKeepsLastGoodCheckpointAndReportsIt) {
   std::ifstream summary(out.root() / "summary.json");
   const auto json = nlohmann::json::parse(summary);
   EXPECT_EQ(json["status"], "failed");
-  EXPECT_NE(json["error"].get<std::string>().find("NaN"), std::string::npos);
+  EXPECT_NE(json["reason"].get<std::string>().find("NaN"), std::string::npos);
+  EXPECT_EQ(json["exit_code"], exit_code::numerical_failure);
+  EXPECT_EQ(json["failure"], "numerical");
+  EXPECT_DOUBLE_EQ(json["checkpoint"]["time"].get<double>(), 0.5);
   EXPECT_TRUE(json["results"].empty());  // no results from a failed run
+}
+
+TEST(Runner, FailureBeforeTheFirstIntervalLeavesTheStartCheckpoint) {
+  Oscillator sim(2.0, 0.1);  // fails before the first checkpoint interval, 0.25
+  io::OutputDir out(fresh("fail_early"));
+  EXPECT_EQ(run_to_end(sim, case_config(2.0), out, quiet_options()), exit_code::numerical_failure);
+  const auto json = nlohmann::json::parse(std::ifstream(out.root() / "summary.json"));
+  EXPECT_DOUBLE_EQ(json["checkpoint"]["time"].get<double>(), 0.0);
+  Oscillator resumed(2.0, 1e9), straight(2.0, 1e9);
+  io::OutputDir out_resumed(fresh("fail_early_resumed")), out_straight(fresh("fail_early_straight"));
+  auto options = quiet_options();
+  options.restart = out.root() / "checkpoint.bin";
+  ASSERT_EQ(run_to_end(resumed, case_config(2.0), out_resumed, options), exit_code::ok);
+  ASSERT_EQ(run_to_end(straight, case_config(2.0), out_straight, quiet_options()), exit_code::ok);
+  EXPECT_EQ(std::memcmp(&resumed.x_, &straight.x_, sizeof(double)), 0);
+}
+
+// An error that is not numerical, after the start: internal (exit 1), never
+// bad input (exit 2), with a failed summary.
+class BrokenOscillator : public Oscillator {
+ public:
+  using Oscillator::Oscillator;
+  void advance() override {
+    if (time() >= 0.3) throw InputError("a check that belongs before the start");
+    Oscillator::advance();
+  }
+};
+
+TEST(Runner, OtherErrorsAfterTheStartAreInternal) {
+  BrokenOscillator sim(1.0, 1e9);
+  io::OutputDir out(fresh("internal"));
+  EXPECT_EQ(run_to_end(sim, case_config(1.0), out, quiet_options()), exit_code::internal);
+  const auto json = nlohmann::json::parse(std::ifstream(out.root() / "summary.json"));
+  EXPECT_EQ(json["status"], "failed");
+  EXPECT_EQ(json["exit_code"], exit_code::internal);
+  EXPECT_EQ(json["failure"], "internal");
+  EXPECT_NE(json["reason"].get<std::string>().find("belongs before"), std::string::npos);
+  EXPECT_DOUBLE_EQ(json["checkpoint"]["time"].get<double>(), 0.25);
+}
+
+TEST(Runner, RestartIntoAnotherCaseIsBadInput) {
+  Oscillator first(1.0, 1e9);
+  io::OutputDir out(fresh("identity"));
+  ASSERT_EQ(run_to_end(first, case_config(1.0), out, quiet_options()), exit_code::ok);
+  auto options = quiet_options();
+  options.restart = out.root() / "checkpoint.bin";
+  Oscillator second(2.0, 1e9);
+  io::OutputDir out_other(fresh("identity_other"));
+  try {
+    run_to_end(second, case_config(2.0, {"fluid.viscosity=0.002"}), out_other, options);
+    FAIL() << "a checkpoint of another case was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("another case"), std::string::npos) << what;
+    EXPECT_NE(what.find("fluid.viscosity (0.001 in the checkpoint, 0.002 now)"), std::string::npos) << what;
+  }
+  // Run-control keys may change: a later end time, other intervals.
+  Oscillator third(2.0, 1e9);
+  io::OutputDir out_longer(fresh("identity_longer"));
+  EXPECT_EQ(run_to_end(third, case_config(2.0, {"case.series_interval=0.01"}), out_longer, options),
+            exit_code::ok);
+}
+
+// Reports an unconverged linear solve in every 10th step.
+class StrugglingOscillator : public Oscillator {
+ public:
+  using Oscillator::Oscillator;
+  void advance() override {
+    Oscillator::advance();
+    solves_.last_step = step_count() % 10 == 0 ? 1 : 0;
+    solves_.total += solves_.last_step;
+    if (solves_.last_step) solves_.last = "pressure did not converge at step " + std::to_string(step_count());
+  }
+  std::optional<UnconvergedSolves> unconverged_solves() const override { return solves_; }
+  UnconvergedSolves solves_;
+};
+
+TEST(Runner, UnconvergedSolvesAreCountedInSeriesSummaryAndLog) {
+  StrugglingOscillator sim(0.5, 1e9);  // 500 steps: 50 unconverged solves
+  io::OutputDir out(fresh("unconverged"));
+  ASSERT_EQ(run_to_end(sim, case_config(0.5), out, quiet_options()), exit_code::ok);
+  std::ifstream series(out.root() / "series.csv");
+  std::string header, line, last;
+  std::getline(series, header);
+  EXPECT_EQ(header, "t,x,v,unconverged_solves");
+  while (std::getline(series, line)) last = line;
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), "50");
+  const auto json = nlohmann::json::parse(std::ifstream(out.root() / "summary.json"));
+  EXPECT_EQ(json["unconverged_solves"], 50);
+  std::ifstream log(out.root() / "log.txt");
+  int warnings = 0;
+  bool said_more = false;
+  while (std::getline(log, line)) {
+    if (line.find("warning: step") != std::string::npos) ++warnings;
+    if (line.find("further ones are counted") != std::string::npos) said_more = true;
+  }
+  EXPECT_EQ(warnings, 20);  // the first 20, then one line that says so
+  EXPECT_TRUE(said_more);
 }
 
 TEST(Runner, WritesSeriesFramesAndSummary) {
