@@ -55,13 +55,29 @@ void FvmSolver::set_pressure(const std::function<double(const Vec3&)>& field) {
 
 namespace {
 
-void check_fraction(const Grid& grid, std::span<const double> eps, double minimum) {
+// At the start (initialise) a field out of range is bad input; in a step
+// (moving solids) the run has started and it is a numerical failure.
+enum class FractionCheck { initial, in_step };
+
+void check_fraction(const Grid& grid, std::span<const double> eps, double minimum, FractionCheck when,
+                    double time) {
   if (eps.size() != grid.cell_count())
-    throw InputError(fmt::format("fvm: fluid fraction field has {} values; the grid has {} cells", eps.size(),
-                                 grid.cell_count()));
-  for (std::size_t c = 0; c < eps.size(); ++c)
-    if (!(eps[c] >= minimum && eps[c] <= 1.0 + 1e-12))
-      throw InputError(fmt::format("fvm: fluid fraction {} in cell {} is outside [{}, 1]", eps[c], c, minimum));
+    throw std::logic_error(fmt::format("fvm: fluid fraction field has {} values; the grid has {} cells",
+                                       eps.size(), grid.cell_count()));
+  for (std::size_t c = 0; c < eps.size(); ++c) {
+    if (eps[c] >= minimum && eps[c] <= 1.0 + 1e-12) continue;
+    const int i = int(c % grid.n(0)), j = int((c / grid.n(0)) % grid.n(1)),
+              k = int(c / (std::size_t(grid.n(0)) * grid.n(1)));
+    const Vec3 x = grid.cell_centre(i, j, k);
+    const std::string what =
+        fmt::format("fvm: fluid fraction {:.6g} in cell ({}, {}, {}) at [{:.4g}, {:.4g}, {:.4g}] m is outside "
+                    "[{}, 1]",
+                    eps[c], i, j, k, x.x, x.y, x.z, minimum);
+    if (when == FractionCheck::initial) throw InputError(what);
+    throw NumericalError(fmt::format("t = {:.6g} s: {} (the solids packed more densely than the cells can hold; "
+                                     "larger cells, fvm.cells, or fvm.porosity.mapping = \"smoothed\" spread them)",
+                                     time, what));
+  }
 }
 
 void scatter(const Grid& grid, std::span<const double> compact, std::vector<double>& padded) {
@@ -74,7 +90,7 @@ void scatter(const Grid& grid, std::span<const double> compact, std::vector<doub
 }  // namespace
 
 void FvmSolver::initialise_fluid_fraction(std::span<const double> eps) {
-  check_fraction(grid_, eps, settings_.min_fluid_fraction);
+  check_fraction(grid_, eps, settings_.min_fluid_fraction, FractionCheck::initial, state_.time);
   scatter(grid_, eps, state_.fluid_fraction);
   state_.fluid_fraction_old = state_.fluid_fraction;
   state_.pending_fluid_fraction.clear();
@@ -82,7 +98,7 @@ void FvmSolver::initialise_fluid_fraction(std::span<const double> eps) {
 }
 
 void FvmSolver::set_fluid_fraction(std::span<const double> eps) {
-  check_fraction(grid_, eps, settings_.min_fluid_fraction);
+  check_fraction(grid_, eps, settings_.min_fluid_fraction, FractionCheck::in_step, state_.time);
   state_.pending_fluid_fraction.assign(eps.begin(), eps.end());
 }
 
@@ -149,6 +165,44 @@ void FvmSolver::advance(double dt) {
   state_.last_dt = dt;
   report_.continuity_residual = continuity_residual_of(dt);
   check_fields(dt);
+  count_unconverged_solves();
+}
+
+void FvmSolver::count_unconverged_solves() {
+  static constexpr const char* equation[4] = {"momentum predictor of u_x", "momentum predictor of u_y",
+                                              "momentum predictor of u_z", "pressure equation"};
+  const SolveReport* solve[4] = {&report_.momentum[0], &report_.momentum[1], &report_.momentum[2],
+                                 &report_.pressure};
+  const SolverControl* control[4] = {&settings_.momentum, &settings_.momentum, &settings_.momentum,
+                                     &settings_.pressure};
+  report_.unconverged = 0;
+  int worst = -1;
+  for (int e = 0; e < 4; ++e) {
+    if (solve[e]->converged) {
+      consecutive_unconverged_[e] = 0;
+      continue;
+    }
+    ++report_.unconverged;
+    ++consecutive_unconverged_[e];
+    unconverged_.last = fmt::format(
+        "fvm: t = {:.6g} s: the {} did not converge: residual {:.3g} after {} iteration(s), tolerance {:.3g} ({} "
+        "consecutive step(s))",
+        state_.time, equation[e], solve[e]->final_residual, solve[e]->iterations, control[e]->tolerance,
+        consecutive_unconverged_[e]);
+    if (worst < 0 || consecutive_unconverged_[e] > consecutive_unconverged_[worst]) worst = e;
+  }
+  unconverged_.last_step = std::uint64_t(report_.unconverged);
+  unconverged_.total += std::uint64_t(report_.unconverged);
+  const int limit = settings_.max_unconverged_solves;
+  if (limit <= 0 || worst < 0 || consecutive_unconverged_[worst] < limit) return;
+  const bool pressure = worst == 3;
+  throw NumericalError(fmt::format(
+      "fvm: t = {:.6g} s: the {} did not converge in {} consecutive steps (fvm.max_unconverged_solves = {}): "
+      "residual {:.3g} after {} iteration(s), tolerance {:.3g}; {}",
+      state_.time, equation[worst], consecutive_unconverged_[worst], limit, solve[worst]->final_residual,
+      solve[worst]->iterations, control[worst]->tolerance,
+      pressure ? "raise fvm.pressure_max_iterations or fvm.pressure_tolerance, or lower fvm.courant"
+               : "raise fvm.momentum_tolerance, or lower fvm.courant"));
 }
 
 void FvmSolver::check_fields(double dt) {

@@ -23,6 +23,7 @@
 #include "flow_state.hpp"
 #include "grid.hpp"
 #include "linear_solver.hpp"
+#include "unconverged_solves.hpp"
 
 namespace laden::fvm {
 
@@ -32,7 +33,7 @@ struct FvmSettings {
   Vec3 gravity;               // m/s^2
   double courant = 0.3;       // target Courant number of stable_time_step()
   double max_dt = 1.0e30;     // s
-  double min_fluid_fraction = 0.05;  // eps below this is an input error
+  double min_fluid_fraction = 0.05;  // eps below this: InputError at the start, NumericalError in a step
   ConvectionScheme convection = ConvectionScheme::van_leer;
   std::string pressure_solver = "multigrid_cg";
   SolverControl pressure{1.0e-8, 1000};
@@ -42,6 +43,9 @@ struct FvmSettings {
   std::string momentum_solver = "jacobi_cg";
   SolverControl momentum{1.0e-10, 1000};
   double divergence_courant = 20.0;  // a step whose Courant number exceeds this has diverged
+  // NumericalError once one equation (a momentum component or the pressure) has
+  // ended above its tolerance in this many consecutive steps; 0: only count them.
+  int max_unconverged_solves = 3;
 };
 
 struct StepReport {
@@ -50,6 +54,7 @@ struct StepReport {
   SolveReport pressure;
   double continuity_residual = 0.0;  // relative, see FvmSolver::continuity_residual
   double courant = 0.0;              // max |u_a| dt / h_a after the step
+  int unconverged = 0;               // solves of the step that ended above their tolerance
 };
 
 enum class VelocitySampling { cell, trilinear };
@@ -71,7 +76,8 @@ class FvmSolver {
   // eps for both time levels (compact, one per cell); InputError if out of range.
   void initialise_fluid_fraction(std::span<const double> eps);
   // eps at the end of the coming step (moving particles); the current one
-  // becomes eps^n of the d(eps)/dt term.
+  // becomes eps^n of the d(eps)/dt term. NumericalError if out of range (the
+  // solids packed below the floor during the run).
   void set_fluid_fraction(std::span<const double> eps);
   // Particle source per cell (compact): force density on the fluid
   // explicit - K u (N/m^3); this is -f_int of eq:fvm_momentum with the drag
@@ -81,9 +87,14 @@ class FvmSolver {
 
   // Largest dt with max |u_a| dt / h_a <= courant (and viscous-free limits), capped by max_dt.
   double stable_time_step() const;
-  // One step; throws NumericalError naming time, cell and quantity on NaN or divergence.
+  // One step; throws NumericalError naming time, cell and quantity on NaN or
+  // divergence, and naming the equation once one has not converged in
+  // settings().max_unconverged_solves consecutive steps.
   void advance(double dt);
   const StepReport& last_step() const { return report_; }
+  // Solves that ended above their tolerance: in the last step, in all steps
+  // since construction (not checkpointed: a restart counts afresh), the latest.
+  const UnconvergedSolves& unconverged_solves() const { return unconverged_; }
 
   // Read access (cell indices without ghosts).
   double face_velocity(int component, int i, int j, int k) const;
@@ -115,12 +126,15 @@ class FvmSolver {
   void project(double dt);
   void compute_mass_fluxes();
   void check_fields(double dt);
+  void count_unconverged_solves();
   double continuity_residual_of(double dt) const;
 
   Grid grid_;
   FvmSettings settings_;
   FlowState state_;
   StepReport report_;
+  UnconvergedSolves unconverged_;
+  std::array<int, 4> consecutive_unconverged_{};  // per equation: u_x, u_y, u_z, pressure
   std::unique_ptr<Workspace> work_;
 };
 

@@ -49,6 +49,11 @@ void declare_fvm_keys(Schema& schema) {
                  "start from p = rho g . (x - x_open) along bounded axes (x_open: an open face, else the box corner)");
   schema.real("fvm.divergence_courant", 20.0, "stop (exit code 3) when a step's Courant number exceeds this")
       .positive();
+  schema.integer("fvm.max_unconverged_solves", 3,
+                 "stop (exit code 3) when one linear solve (a momentum component or the pressure) has ended above "
+                 "its tolerance in this many consecutive steps; each one is counted (series.csv, summary.json) "
+                 "and logged; 0: only count")
+      .at_least(0);
 
   schema.boolean("fvm.porous_zone.enabled", false,
                  "a fixed porous medium: spheres at rest, uniform fluid fraction, drag from coupling.drag");

@@ -66,6 +66,7 @@ fvm::FvmSettings fvm_settings_from_config(const Config& config) {
   s.momentum_solver = config.string("fvm.momentum_solver");
   s.momentum.tolerance = config.real("fvm.momentum_tolerance");
   s.divergence_courant = config.real("fvm.divergence_courant");
+  s.max_unconverged_solves = static_cast<int>(config.integer("fvm.max_unconverged_solves"));
   return s;
 }
 
