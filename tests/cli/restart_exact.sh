@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Exact restart: running to 2T, or to T and then restarting from the
 # checkpoint to 2T, must end in bit-identical states (same state_digest in
-# summary.json). A run from a perturbed start must not (the check can fail).
+# summary.json). A run with perturbed physics must not (the check can fail),
+# and a restart into it is refused as a checkpoint of another case.
 set -u
 laden=$1
 src=$2
@@ -28,11 +29,16 @@ check_case() {  # name, case file, T, a perturbing override, extra --set argumen
   else
     echo "ok   $name: straight and resumed runs end in the same state ($a)"
   fi
-  # A restart into a case with other physics must not pass as the same run.
-  "$laden" run "$case_file" --out "$work/$name.other" --set case.end_time=$T2 --restart "$work/$name.half/checkpoint.bin" "${common[@]}" --set "$perturb" >> "$work/$name.log" 2>&1
-  local c
+  # The digest tells other physics apart: the perturbed case to T ends elsewhere.
+  "$laden" run "$case_file" --out "$work/$name.other" --set case.end_time=$T "${common[@]}" --set "$perturb" >> "$work/$name.log" 2>&1
+  local c h
   c=$(digest "$work/$name.other")
-  if [ "$c" = "$a" ]; then echo "FAIL $name: a changed run gave the same digest"; failures=$((failures+1)); fi
+  h=$(digest "$work/$name.half")
+  if [ -z "$c" ] || [ "$c" = "$h" ]; then echo "FAIL $name: a changed run gave the same digest ($c)"; failures=$((failures+1)); fi
+  # A restart into a case with other physics is refused (the checkpoint's identity).
+  "$laden" run "$case_file" --out "$work/$name.refused" --set case.end_time=$T2 --restart "$work/$name.half/checkpoint.bin" "${common[@]}" --set "$perturb" > "$work/$name.refused.txt" 2>&1
+  local rc=$?
+  if [ $rc -ne 2 ] || ! grep -q "another case" "$work/$name.refused.txt"; then echo "FAIL $name: a restart with $perturb gave exit code $rc, expected 2 (another case)"; failures=$((failures+1)); fi
 }
 
 check_case poiseuille "$src/cases/paper/poiseuille.toml" 0.002 "fluid.gravity=[9,0,0]" --set "sph.analysis.times=[0.001]"
