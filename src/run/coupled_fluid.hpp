@@ -12,6 +12,7 @@
 // The remaining members read the fluid for the case analyses (CoupledProbe)
 // and write its output and checkpoint sections.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ class CoupledFluid {
   virtual double reference_fluid_volume() const = 0;
   virtual double fluid_mass() const = 0;
   virtual double fluid_volume() const = 0;
+
+  // Linear solves that ended above their tolerance (FVM); nullopt for a
+  // method without linear solvers.
+  virtual std::optional<UnconvergedSolves> unconverged_solves() const { return std::nullopt; }
 
   // Output: series.csv columns after the driver's, the fluid's VTK frame.
   virtual std::vector<std::string> series_columns() const { return {}; }

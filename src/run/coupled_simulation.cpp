@@ -118,6 +118,10 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
     return {fluid_->write_frame(out, frame), write_dem_frame(out, frame, *dem_)};
   }
 
+  std::optional<UnconvergedSolves> unconverged_solves() const override {
+    return fluid_ ? fluid_->unconverged_solves() : std::nullopt;
+  }
+
   bool done() const override { return analysis_ && analysis_->done(); }
 
   void observe(io::OutputDir& out) override {

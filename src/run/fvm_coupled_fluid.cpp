@@ -125,6 +125,8 @@ class FvmCoupledFluid final : public CoupledFluid {
   }
   double fluid_volume() const override { return container_volume(); }
 
+  std::optional<UnconvergedSolves> unconverged_solves() const override { return fluid_.unconverged_solves(); }
+
   std::vector<std::string> series_columns() const override { return {"continuity_residual"}; }
   std::vector<double> series_values() const override { return {fluid_.continuity_residual()}; }
 

@@ -39,6 +39,8 @@ class FvmSimulation final : public Simulation {
     pressure_iterations_ += solver_.last_step().pressure.iterations;
   }
 
+  std::optional<UnconvergedSolves> unconverged_solves() const override { return solver_.unconverged_solves(); }
+
   std::vector<std::string> series_columns() const override {
     return {"dt",
             "kinetic_energy",
