@@ -44,6 +44,18 @@ std::optional<double> as_number(const toml::node& node) {
   return std::nullopt;
 }
 
+std::optional<Vec3> as_vec3(const toml::node& node) {
+  auto* a = node.as_array();
+  if (!a || a->size() != 3) return std::nullopt;
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    auto x = as_number(*a->get(i));
+    if (!x) return std::nullopt;
+    v[i] = *x;
+  }
+  return v;
+}
+
 // Converts a TOML node to the declared kind; std::nullopt when the type is wrong.
 std::optional<Value> convert(const toml::node& node, ValueKind kind) {
   switch (kind) {
@@ -60,13 +72,18 @@ std::optional<Value> convert(const toml::node& node, ValueKind kind) {
       if (auto* s = node.as_string()) return Value{s->get()};
       return std::nullopt;
     case ValueKind::vec3: {
+      auto v = as_vec3(node);
+      if (!v) return std::nullopt;
+      return Value{*v};
+    }
+    case ValueKind::vec3s: {
       auto* a = node.as_array();
-      if (!a || a->size() != 3) return std::nullopt;
-      Vec3 v;
-      for (int i = 0; i < 3; ++i) {
-        auto x = as_number(*a->get(i));
+      if (!a) return std::nullopt;
+      std::vector<Vec3> v;
+      for (auto& e : *a) {
+        auto x = as_vec3(e);
         if (!x) return std::nullopt;
-        v[i] = *x;
+        v.push_back(*x);
       }
       return Value{v};
     }
@@ -324,6 +341,9 @@ std::vector<double> Config::reals(const std::string& path) const {
 std::vector<std::string> Config::strings(const std::string& path) const {
   return std::get<std::vector<std::string>>(lookup(path, ValueKind::strings));
 }
+std::vector<Vec3> Config::vec3s(const std::string& path) const {
+  return std::get<std::vector<Vec3>>(lookup(path, ValueKind::vec3s));
+}
 std::vector<Config> Config::tables(const std::string& path) const {
   const KeySpec* spec = schema_->find(spec_prefix_ + path);
   if (!spec || spec->kind != ValueKind::table_array)
@@ -369,6 +389,10 @@ void insert_value(toml::table& table, const std::string& path, const Value& valu
         if constexpr (std::is_same_v<T, std::monostate>) {
         } else if constexpr (std::is_same_v<T, Vec3>) {
           t->insert_or_assign(leaf, toml::array{v.x, v.y, v.z});
+        } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+          toml::array a;
+          for (const auto& x : v) a.push_back(toml::array{x.x, x.y, x.z});
+          t->insert_or_assign(leaf, std::move(a));
         } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
           toml::array a;
           for (const auto& x : v) a.push_back(x);

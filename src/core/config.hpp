@@ -28,6 +28,7 @@ class Config {
   Vec3 vec3(const std::string& path) const;
   std::vector<double> reals(const std::string& path) const;
   std::vector<std::string> strings(const std::string& path) const;
+  std::vector<Vec3> vec3s(const std::string& path) const;  // [[x, y, z], ...]
   std::vector<Config> tables(const std::string& path) const;  // elements of [[path]]
 
   bool has(const std::string& path) const;  // given in the file or by --set

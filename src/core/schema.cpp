@@ -62,6 +62,14 @@ std::string to_string(const Value& value) {
       for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + v[i] + "\"";
       return s + "]";
     }
+    std::string operator()(const std::vector<Vec3>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i) s += ", ";
+        s += (*this)(v[i]);
+      }
+      return s + "]";
+    }
   };
   return std::visit(Printer{}, value);
 }
@@ -97,6 +105,10 @@ std::string KeySpec::expected() const {
       for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : "\"") + choices[i] + "\"";
       return s;
     }
+    case ValueKind::vec3s:
+      return (exact_size ? fmt::format("an array of {} points [x, y, z]", exact_size)
+                         : std::string("an array of points [[x, y, z], ...]")) +
+             (bound.empty() ? "" : ", each coordinate" + bound);
     case ValueKind::table_array: return "an array of tables ([[" + path + "]])";
   }
   return "a value";
@@ -124,6 +136,13 @@ std::string KeySpec::check(const Value& value) const {
     if (exact_size && v->size() != exact_size) return "wrong length";
     for (double x : *v)
       if (!in_range(x)) return "an element is out of range";
+    return "";
+  }
+  if (auto* v = std::get_if<std::vector<Vec3>>(&value)) {
+    if (exact_size && v->size() != exact_size) return "wrong length";
+    for (const Vec3& x : *v)
+      for (int a = 0; a < 3; ++a)
+        if (!in_range(x[a])) return "a coordinate is out of range";
     return "";
   }
   if (auto* v = std::get_if<std::vector<std::string>>(&value)) {
@@ -183,6 +202,9 @@ KeySpec& Schema::reals(std::string path, std::vector<double> default_value, std:
 }
 KeySpec& Schema::strings(std::string path, std::vector<std::string> default_value, std::string doc) {
   return add(make_spec(std::move(path), ValueKind::strings, std::move(default_value), false, std::move(doc)));
+}
+KeySpec& Schema::vec3s(std::string path, std::vector<Vec3> default_value, std::string doc) {
+  return add(make_spec(std::move(path), ValueKind::vec3s, std::move(default_value), false, std::move(doc)));
 }
 KeySpec& Schema::table_array(std::string path, std::string doc) {
   return add(make_spec(std::move(path), ValueKind::table_array, Value{}, false, std::move(doc)));

@@ -13,10 +13,10 @@
 
 namespace laden {
 
-enum class ValueKind { real, integer, boolean, string, vec3, reals, strings, table_array };
+enum class ValueKind { real, integer, boolean, string, vec3, reals, strings, vec3s, table_array };
 
 using Value = std::variant<std::monostate, double, std::int64_t, bool, std::string, Vec3,
-                           std::vector<double>, std::vector<std::string>>;
+                           std::vector<double>, std::vector<std::string>, std::vector<Vec3>>;
 
 std::string to_string(const Value& value);  // TOML-like text, for messages and output
 
@@ -29,7 +29,7 @@ struct KeySpec {
   double upper = std::numeric_limits<double>::infinity();
   bool lower_open = false;
   bool upper_open = false;
-  std::size_t exact_size = 0;  // for reals: required length, 0 = any
+  std::size_t exact_size = 0;  // for reals and vec3s: required length, 0 = any
   std::vector<std::string> choices;
   std::string doc;
 
@@ -61,6 +61,8 @@ class Schema {
   KeySpec& vec3(std::string path, std::string doc);  // required
   KeySpec& reals(std::string path, std::vector<double> default_value, std::string doc);
   KeySpec& strings(std::string path, std::vector<std::string> default_value, std::string doc);
+  // An array of points, [[x, y, z], ...].
+  KeySpec& vec3s(std::string path, std::vector<Vec3> default_value, std::string doc);
   KeySpec& table_array(std::string path, std::string doc);  // [[path]], elements use "path[].key"
 
   const KeySpec* find(const std::string& path) const;

@@ -43,6 +43,9 @@ nlohmann::json parameters_json(const Config& config) {
           if constexpr (std::is_same_v<T, std::monostate>) {
           } else if constexpr (std::is_same_v<T, Vec3>) {
             params[path] = {v.x, v.y, v.z};
+          } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+            params[path] = nlohmann::json::array();
+            for (const Vec3& x : v) params[path].push_back({x.x, x.y, x.z});
           } else {
             params[path] = v;
           }

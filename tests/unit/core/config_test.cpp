@@ -131,5 +131,33 @@ TEST(Config, FailNamesKeyAndExpectation) {
   }
 }
 
+TEST(Config, PointListsReadCheckAndRoundTrip) {
+  Schema schema = test_schema();
+  schema.vec3s("probe.points", {}, "points").non_negative();
+  const auto c = Config::parse("[case]\nend_time = 1\n[probe]\npoints = [[0, 1, 2], [0.5, 0.25, 3]]\n", "case.toml",
+                               {}, schema);
+  const auto points = c.vec3s("probe.points");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[1], Vec3(0.5, 0.25, 3));
+  const auto again = Config::parse(c.resolved_toml(), "resolved.toml", {}, schema);
+  EXPECT_EQ(again.vec3s("probe.points"), points);
+  const auto overridden = Config::parse("[case]\nend_time = 1\n", "case.toml", {"probe.points=[[1, 1, 1]]"}, schema);
+  EXPECT_EQ(overridden.vec3s("probe.points"), std::vector<Vec3>{Vec3(1, 1, 1)});
+
+  auto message = [&](const std::string& text) {
+    try {
+      Config::parse(text, "case.toml", {}, schema);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto flat = message("[case]\nend_time = 1\n[probe]\npoints = [0, 1, 2]\n");
+  EXPECT_NE(flat.find("expected an array of points [[x, y, z], ...]"), std::string::npos) << flat;
+  const auto negative = message("[case]\nend_time = 1\n[probe]\npoints = [[0, -1, 2]]\n");
+  EXPECT_NE(negative.find("key 'probe.points' = "), std::string::npos) << negative;
+  EXPECT_NE(negative.find("a coordinate is out of range"), std::string::npos) << negative;
+}
+
 }  // namespace
 }  // namespace laden
