@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace laden::run {
 
@@ -16,14 +17,14 @@ std::array<int, 3> cell_index(int axis, int along, int b, int c) {
   return ijk;
 }
 
-}  // namespace
-
-Vec3 fvm_slab_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level, double thickness) {
+// Overlap-weighted mean of value(i, j, k) over the slab; `empty` when it misses the grid.
+template <class T, class CellValue>
+T slab_mean(const fvm::FvmSolver& fluid, int axis, double level, double thickness, CellValue value, T empty) {
   const fvm::Grid& grid = fluid.grid();
   const double h = grid.h(axis), lo = grid.lo()[axis];
   const double s0 = level - 0.5 * thickness, s1 = level + 0.5 * thickness;
   const int b_axis = (axis + 1) % 3, c_axis = (axis + 2) % 3;
-  Vec3 sum;
+  T sum{};
   double weight = 0.0;
   for (int k = 0; k < grid.n(axis); ++k) {
     const double overlap = std::min(s1, lo + (k + 1) * h) - std::max(s0, lo + k * h);
@@ -31,14 +32,17 @@ Vec3 fvm_slab_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level,
     for (int b = 0; b < grid.n(b_axis); ++b)
       for (int c = 0; c < grid.n(c_axis); ++c) {
         const auto ijk = cell_index(axis, k, b, c);
-        sum += overlap * fluid.cell_velocity(ijk[0], ijk[1], ijk[2]);
+        sum += overlap * value(ijk[0], ijk[1], ijk[2]);
         weight += overlap;
       }
   }
-  return weight > 0.0 ? sum / weight : Vec3{};
+  return weight > 0.0 ? sum / weight : empty;
 }
 
-double fvm_plane_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level) {
+// Mean of value(i, j, k) on the plane: linear between the layers of cell
+// centres along the axis (constant beyond the outer centres).
+template <class T, class CellValue>
+T plane_mean(const fvm::FvmSolver& fluid, int axis, double level, CellValue value) {
   const fvm::Grid& grid = fluid.grid();
   const int n = grid.n(axis);
   const double s = (level - grid.lo()[axis]) / grid.h(axis) - 0.5;  // in cell-centre units
@@ -46,13 +50,51 @@ double fvm_plane_mean_pressure(const fvm::FvmSolver& fluid, int axis, double lev
   const int k1 = std::min(k0 + 1, n - 1);
   const double w = std::clamp(s - k0, 0.0, 1.0);
   const int b_axis = (axis + 1) % 3, c_axis = (axis + 2) % 3;
-  double sum = 0.0;
+  T sum{};
   for (int b = 0; b < grid.n(b_axis); ++b)
     for (int c = 0; c < grid.n(c_axis); ++c) {
       const auto i0 = cell_index(axis, k0, b, c), i1 = cell_index(axis, k1, b, c);
-      sum += (1.0 - w) * fluid.pressure(i0[0], i0[1], i0[2]) + w * fluid.pressure(i1[0], i1[1], i1[2]);
+      sum += (1.0 - w) * value(i0[0], i0[1], i0[2]) + w * value(i1[0], i1[1], i1[2]);
     }
   return sum / (double(grid.n(b_axis)) * grid.n(c_axis));
+}
+
+auto velocity_of(const fvm::FvmSolver& fluid) {
+  return [&fluid](int i, int j, int k) { return fluid.cell_velocity(i, j, k); };
+}
+auto pressure_of(const fvm::FvmSolver& fluid) {
+  return [&fluid](int i, int j, int k) { return fluid.pressure(i, j, k); };
+}
+auto fluid_fraction_of(const fvm::FvmSolver& fluid) {
+  return [&fluid](int i, int j, int k) { return fluid.fluid_fraction(i, j, k); };
+}
+
+constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+Vec3 fvm_slab_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level, double thickness) {
+  return slab_mean<Vec3>(fluid, axis, level, thickness, velocity_of(fluid), Vec3{});
+}
+
+double fvm_slab_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level, double thickness) {
+  return slab_mean<double>(fluid, axis, level, thickness, pressure_of(fluid), not_a_number);
+}
+
+double fvm_slab_mean_fluid_fraction(const fvm::FvmSolver& fluid, int axis, double level, double thickness) {
+  return slab_mean<double>(fluid, axis, level, thickness, fluid_fraction_of(fluid), not_a_number);
+}
+
+double fvm_plane_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level) {
+  return plane_mean<double>(fluid, axis, level, pressure_of(fluid));
+}
+
+Vec3 fvm_plane_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level) {
+  return plane_mean<Vec3>(fluid, axis, level, velocity_of(fluid));
+}
+
+double fvm_plane_mean_fluid_fraction(const fvm::FvmSolver& fluid, int axis, double level) {
+  return plane_mean<double>(fluid, axis, level, fluid_fraction_of(fluid));
 }
 
 }  // namespace laden::run

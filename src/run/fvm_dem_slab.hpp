@@ -1,5 +1,5 @@
-// Plane and slab averages of the FVM fluid for the coupled case analyses
-// (the FVM counterpart of sph_dem_probe.hpp).
+// Plane and slab averages of the FVM fluid for the coupled case analyses and
+// the monitors (the FVM counterpart of sph_dem_probe.hpp).
 #pragma once
 #include "fvm_solver.hpp"
 
@@ -10,8 +10,14 @@ namespace laden::run {
 // weighs by superficial volumes). A slab thinner than a cell takes the cells it
 // cuts. Zero when the slab misses the grid.
 Vec3 fvm_slab_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level, double thickness);
+// The same overlap-weighted slab means of the pressure and the fluid fraction; NaN when the slab misses the grid.
+double fvm_slab_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level, double thickness);
+double fvm_slab_mean_fluid_fraction(const fvm::FvmSolver& fluid, int axis, double level, double thickness);
 // Mean pressure on the plane x_axis = level: linear between the cell centres
 // along the axis (constant beyond the outer centres), averaged over the cross-section.
 double fvm_plane_mean_pressure(const fvm::FvmSolver& fluid, int axis, double level);
+// The same plane means of the cell velocity and the fluid fraction.
+Vec3 fvm_plane_mean_velocity(const fvm::FvmSolver& fluid, int axis, double level);
+double fvm_plane_mean_fluid_fraction(const fvm::FvmSolver& fluid, int axis, double level);
 
 }  // namespace laden::run

@@ -30,6 +30,18 @@ Vec3 slab_mean_velocity(const sph::FluidParticles& fluid, const Domain& domain, 
   return volume > 0.0 ? sum / volume : Vec3{};
 }
 
+double slab_mean_fluid_fraction(const sph::FluidParticles& fluid, const Domain& domain, int axis, double level,
+                                double thickness) {
+  double sum = 0.0, volume = 0.0;
+  for (std::size_t a = 0; a < fluid.owned(); ++a) {
+    if (std::abs(offset_along(domain, axis, fluid.position[a][axis], level)) >= 0.5 * thickness) continue;
+    const double v = fluid.volume(a);
+    sum += v * fluid.fluid_fraction[a];
+    volume += v;
+  }
+  return volume > 0.0 ? sum / volume : std::nan("");
+}
+
 double slab_mean_pressure(const sph::FluidParticles& fluid, const Domain& domain, int axis, double level,
                           double thickness) {
   double sum = 0.0;
