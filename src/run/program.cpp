@@ -5,6 +5,7 @@
 #include "domain.hpp"
 #include "fvm_dem_simulation.hpp"
 #include "fvm_simulation.hpp"
+#include "monitor_keys.hpp"
 #include "sph_dem_simulation.hpp"
 #include "sph_simulation.hpp"
 
@@ -18,6 +19,7 @@ Schema full_schema() {
   declare_sph_keys(schema);
   declare_fvm_keys(schema);
   declare_sph_dem_keys(schema);
+  declare_monitor_keys(schema);
   return schema;
 }
 

@@ -1,0 +1,42 @@
+// Statistics of a set of DEM spheres for the monitors: count; mass-weighted
+// mean (centre of mass, velocity of the centre of mass), minimum and maximum of
+// the centres and velocities; kinetic energy, translational sum 1/2 m |v|^2
+// and rotational sum 1/2 I |w|^2 of the spheres (for a clump the sum over its
+// members is the rigid body's energy); and the bed height along a direction
+// (axis with a sign): the top, the extreme sphere surface, and the level below
+// which a fraction of the solid volume lies (each sphere sliced exactly: the
+// cap below a level z is pi h^2 (3 r - h) / 3 with h = z - (c - r)).
+// Levels are coordinates along the axis. An empty set has NaN means, extremes
+// and levels, and zero energy.
+#pragma once
+#include <optional>
+
+#include "monitor_sphere_selection.hpp"
+
+namespace laden::run {
+
+struct BedDirection {
+  int axis = 2;
+  double sign = 1.0;  // +1: up is +axis; -1: up is -axis
+};
+
+struct SolidsStatistics {
+  std::size_t count = 0;
+  Vec3 mean_position, min_position, max_position;
+  Vec3 mean_velocity, min_velocity, max_velocity;
+  double translational_energy = 0.0, rotational_energy = 0.0;
+  double top = 0.0;    // coordinate of the highest sphere surface along the direction
+  double level = 0.0;  // NaN without a fraction
+};
+
+SolidsStatistics solids_statistics(const dem::ParticleStore& store, const SphereSelection& selection,
+                                   BedDirection direction, std::optional<double> fraction);
+
+// Translational plus rotational kinetic energy of every owned sphere, J.
+double solids_kinetic_energy(const dem::ParticleStore& store);
+
+// The level q (along the direction, q = sign x_axis) below which `fraction` of
+// the volume of spheres with centres q_c[i] and radii r[i] lies.
+double volume_fraction_level(const std::vector<double>& centres, const std::vector<double>& radii, double fraction);
+
+}  // namespace laden::run
