@@ -62,7 +62,7 @@ std::unique_ptr<Monitor> make_line_monitor(const Config& table, const MonitorCon
   const Vec3 from = table.vec3("from"), to = table.vec3("to");
   check_point_inside(table, "from", from, context.domain, "the point");
   check_point_inside(table, "to", to, context.domain, "the point");
-  const auto n = static_cast<std::size_t>(table.integer("n"));
+  const auto n = table.has("n") ? static_cast<std::size_t>(table.integer("n")) : std::size_t{11};
   if (n > 100000) table.fail("n", "at most 100000 points");
   std::vector<Vec3> points(n);
   for (std::size_t i = 0; i < n; ++i) points[i] = from + (double(i) / double(n - 1)) * (to - from);

@@ -44,7 +44,7 @@ class EnergyMonitor final : public Monitor {
 
 std::unique_ptr<Monitor> make_fluid_extent_monitor(const Config& table, const MonitorContext& context) {
   const int axis = plane_axis(table, "axis", context.domain);
-  return std::make_unique<FluidExtentMonitor>(axis, table.string("side") == "max");
+  return std::make_unique<FluidExtentMonitor>(axis, !table.has("side") || table.string("side") == "max");
 }
 
 std::unique_ptr<Monitor> make_energy_monitor(const Config&, const MonitorContext& context) {

@@ -7,8 +7,8 @@ namespace laden::run {
 void declare_monitor_keys(Schema& s) {
   s.table_array("monitors", "measurements over time: each writes monitors/<name>.csv and its last values and time "
                             "means to summary.json");
-  s.string("monitors[].name", "", "name of the monitor and of its file monitors/<name>.csv").require();
-  s.string("monitors[].kind", "", "what it measures").one_of(monitor_kind_names()).require();
+  s.string("monitors[].name", "", "name of the monitor and of its file monitors/<name>.csv").optional().require();
+  s.string("monitors[].kind", "", "what it measures").one_of(monitor_kind_names()).optional().require();
   s.real("monitors[].interval", 0.0, "simulated time between rows, s; 0: case.series_interval").non_negative();
   s.real("monitors[].mean_from", 0.0, "start of the time means in summary.json, s").non_negative();
 
@@ -16,7 +16,11 @@ void declare_monitor_keys(Schema& s) {
   s.vec3s("monitors[].points", {}, "probe: points [[x, y, z], ...], m").optional();
   s.vec3("monitors[].from", "line: first point, m").optional();
   s.vec3("monitors[].to", "line: last point, m").optional();
-  s.integer("monitors[].n", 11, "line: number of points, evenly spaced from `from` to `to`").at_least(2);
+  // Defaults of n, select and side are applied by the kinds that read them, so a
+  // resolved case (every default written out) names no key of another kind.
+  s.integer("monitors[].n", 0, "line: number of points, evenly spaced from `from` to `to`; default 11")
+      .at_least(2)
+      .optional();
   s.string("monitors[].axis", "",
            "plane_average, pressure_drop, fluid_extent: normal or axis (x, y, z); solids: direction of the bed "
            "height (x, y, z, -x, -y, -z), default against solids.gravity")
@@ -32,7 +36,9 @@ void declare_monitor_keys(Schema& s) {
       .optional();
   s.vec3("monitors[].lo", "region_average, solids with select = \"box\": lower corner of the box, m").optional();
   s.vec3("monitors[].hi", "region_average, solids with select = \"box\": upper corner of the box, m").optional();
-  s.string("monitors[].select", "all", "solids: which spheres").one_of({"all", "block", "clump", "ids", "box"});
+  s.string("monitors[].select", "", "solids: which spheres; default \"all\"")
+      .one_of({"all", "block", "clump", "ids", "box"})
+      .optional();
   s.integer("monitors[].block", 0, "solids, select = \"block\": index of the [[solids.blocks]] table, from 0")
       .at_least(0)
       .optional();
@@ -49,7 +55,9 @@ void declare_monitor_keys(Schema& s) {
           .positive()
           .optional();
   fraction.upper = 1.0;  // (0, 1]
-  s.string("monitors[].side", "max", "fluid_extent: the largest or the smallest coordinate").one_of({"max", "min"});
+  s.string("monitors[].side", "", "fluid_extent: the largest or the smallest coordinate; default \"max\"")
+      .one_of({"max", "min"})
+      .optional();
 }
 
 }  // namespace laden::run

@@ -80,7 +80,7 @@ bool SphereSelection::contains(const dem::ParticleStore& store, std::size_t i) c
 }
 
 SphereSelection sphere_selection_from_config(const Config& table, const Config& config, const Domain& domain) {
-  const std::string& select = table.string("select");
+  const std::string select = table.has("select") ? table.string("select") : "all";
   // A selection key that the chosen select does not read is a mistake.
   const std::vector<std::pair<std::string, std::string>> used_by = {
       {"block", "block"}, {"clump", "clump"}, {"ids", "ids"}, {"lo", "box"}, {"hi", "box"}};

@@ -218,6 +218,22 @@ TEST(MonitorSet, RestartGivesTheSameResultsAndLaterRows) {
   expect_contains(input_error_of([&] { other.load(reader); }), "monitor 'ball' was of kind \"solids\"");
 }
 
+TEST(MonitorSet, ResolvedCaseBuildsTheSameMonitors) {
+  // case.resolved.toml writes every default out; the monitors must read it back as given.
+  const Config config = monitor_case(
+      "sph", "[[monitors]]\nname = \"axis\"\nkind = \"line\"\nfrom = [0.5, 0.5, 0.1]\nto = [0.5, 0.5, 1.9]\n"
+             "[[monitors]]\nname = \"top\"\nkind = \"fluid_extent\"\naxis = \"z\"\n"
+             "[[monitors]]\nname = \"e\"\nkind = \"energy\"\n");
+  const Config again = Config::parse(config.resolved_toml(), "case.resolved.toml", {}, full_schema());
+  const Domain domain = domain_from_config(again);
+  io::OutputDir out(fresh_folder("resolved"));
+  MonitorSet set(again, domain, out, "sph");
+  EXPECT_EQ(set.names(), (std::vector<std::string>{"axis", "top", "e"}));
+  nlohmann::json results;
+  set.finish(results);
+  EXPECT_EQ(results["monitors"]["axis"]["points"].size(), 11u);  // the default n
+}
+
 TEST(MonitorSet, DefaultIntervalIsTheSeriesInterval) {
   // series_interval = 0.1 in the test case; a fluid monitor without a fluid pointer is a caller's bug.
   const Config config = monitor_case("fvm", "[[monitors]]\nname = \"e\"\nkind = \"energy\"\n");
