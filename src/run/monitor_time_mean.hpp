@@ -31,7 +31,7 @@ class MonitorTimeMean {
  private:
   double mean_from_ = 0.0;
   std::uint64_t rows_ = 0;
-  double first_time_, last_time_;
+  double first_time_ = 0.0, last_time_ = 0.0;  // NaN once sized, until the first row
   // Per column: integral, time covered, last value (NaN: none or broken), sum and count of the finite values.
   std::vector<double> integral_, span_, previous_, finite_sum_, finite_count_;
 };
