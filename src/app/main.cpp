@@ -9,6 +9,7 @@
 
 #include "campaign.hpp"
 #include "errors.hpp"
+#include "monitor_set.hpp"
 #include "program.hpp"
 #include "runner.hpp"
 
@@ -34,6 +35,7 @@ int check_case(const CaseOptions& options) {
   const auto registry = run::full_registry();
   io::OutputDir nowhere(fs::temp_directory_path() / "laden-check-unused");  // never written
   auto simulation = registry.make(config.string("fluid.method"), config, domain, nowhere);
+  run::MonitorSet monitors(config, domain, nowhere, config.string("fluid.method"));  // writes nothing
   std::cout << fmt::format("{}: valid ({} method, end time {} s)\n", options.file, config.string("fluid.method"),
                            simulation->end_time());
   return exit_code::ok;
@@ -57,6 +59,7 @@ int run_case(const CaseOptions& options, const std::string& out_option, int thre
   const auto registry = run::full_registry();
   io::OutputDir out(out_path);  // created on first write, after validation
   auto simulation = registry.make(config.string("fluid.method"), config, domain, out);
+  run::MonitorSet{config, domain, out, config.string("fluid.method")};  // bad [[monitors]]: exit 2, nothing written
 
   run::RunOptions run_options;
   run_options.case_name = name;

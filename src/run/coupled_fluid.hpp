@@ -12,6 +12,7 @@
 // The remaining members read the fluid for the case analyses (CoupledProbe)
 // and write its output and checkpoint sections.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 
 #include "checkpoint.hpp"
 #include "drag_law.hpp"
+#include "fluid_fields.hpp"
 #include "interaction_force.hpp"
 #include "output_dir.hpp"
 #include "particle_store.hpp"
@@ -57,6 +59,9 @@ class CoupledFluid {
   virtual void advance(double t_start, double t_end) = 0;
   // After every step, at time t.
   virtual void observe(const CoupledProbe& probe, double t) = 0;
+
+  // A view of the fluid now for the monitors (fluid_fields.hpp).
+  virtual std::unique_ptr<FluidFields> fields() const = 0;
 
   // Slab averages (CoupledProbe), the fluid-only companion's, and volumes.
   virtual Vec3 mean_fluid_velocity(int axis, double level, double thickness) const = 0;

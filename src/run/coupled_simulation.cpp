@@ -122,6 +122,9 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
     return fluid_ ? fluid_->unconverged_solves() : std::nullopt;
   }
 
+  std::unique_ptr<FluidFields> fluid_fields() const override { return fluid_ ? fluid_->fields() : nullptr; }
+  const dem::ParticleStore* solid_particles() const override { return &dem_->particles(); }
+
   bool done() const override { return analysis_ && analysis_->done(); }
 
   void observe(io::OutputDir& out) override {

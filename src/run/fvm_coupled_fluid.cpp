@@ -11,6 +11,7 @@
 #include "fvm_checkpoint.hpp"
 #include "fvm_dem_case_records.hpp"
 #include "fvm_dem_slab.hpp"
+#include "fvm_fluid_fields.hpp"
 #include "fvm_setup.hpp"
 #include "fvm_solid_coupling.hpp"
 #include "vtk_writer.hpp"
@@ -95,6 +96,8 @@ class FvmCoupledFluid final : public CoupledFluid {
       block_velocity_.observe(probe, axis_, down_);
     }
   }
+
+  std::unique_ptr<FluidFields> fields() const override { return std::make_unique<FvmFluidFields>(fluid_); }
 
   Vec3 mean_fluid_velocity(int axis, double level, double thickness) const override {
     return fvm_slab_mean_velocity(fluid_, axis, level, thickness);

@@ -1,4 +1,5 @@
 #include "fvm_simulation.hpp"
+#include "fvm_fluid_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,8 @@ class FvmSimulation final : public Simulation {
     max_continuity_ = std::max(max_continuity_, solver_.continuity_residual());
     pressure_iterations_ += solver_.last_step().pressure.iterations;
   }
+
+  std::unique_ptr<FluidFields> fluid_fields() const override { return std::make_unique<FvmFluidFields>(solver_); }
 
   std::optional<UnconvergedSolves> unconverged_solves() const override { return solver_.unconverged_solves(); }
 

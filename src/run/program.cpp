@@ -4,6 +4,7 @@
 #include "coupled_simulation.hpp"
 #include "domain.hpp"
 #include "fvm_simulation.hpp"
+#include "monitor_keys.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::run {
@@ -18,6 +19,7 @@ Schema full_schema() {
   declare_fvm_keys(schema);
   declare_coupling_keys(schema);
   declare_coupled_analysis_keys(schema);
+  declare_monitor_keys(schema);
   return schema;
 }
 

@@ -12,6 +12,7 @@
 #include "case_identity.hpp"
 #include "csv_writer.hpp"
 #include "errors.hpp"
+#include "monitor_set.hpp"
 #include "vtk_writer.hpp"
 
 namespace laden::run {
@@ -46,6 +47,9 @@ nlohmann::json parameters_json(const Config& config) {
           if constexpr (std::is_same_v<T, std::monostate>) {
           } else if constexpr (std::is_same_v<T, Vec3>) {
             params[path] = {v.x, v.y, v.z};
+          } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+            params[path] = nlohmann::json::array();
+            for (const Vec3& x : v) params[path].push_back({x.x, x.y, x.z});
           } else {
             params[path] = v;
           }
@@ -58,7 +62,8 @@ nlohmann::json parameters_json(const Config& config) {
 class RunLoop {
  public:
   RunLoop(Simulation& sim, const Config& config, io::OutputDir& out, const RunOptions& options)
-      : sim_(sim), config_(config), out_(out), options_(options) {
+      : sim_(sim), config_(config), out_(out), options_(options),
+        monitors_(config, domain_from_config(config), out, config.string("fluid.method")) {
     const double end = sim.end_time();
     series_.interval = config.real("case.series_interval") > 0 ? config.real("case.series_interval") : end / 500.0;
     frames_.interval = config.real("case.output_interval");
@@ -78,6 +83,7 @@ class RunLoop {
       if (!options_.restart) {
         sample_series();
         write_frame();
+        observe_monitors();
       }
       series_.advance_past(sim_.time());
       frames_.advance_past(sim_.time());
@@ -98,6 +104,7 @@ class RunLoop {
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
         watch_unconverged_solves();
         sim_.observe(out_);
+        observe_monitors();
         if (series_.due(sim_.time())) {
           sample_series();
           series_.advance_past(sim_.time());
@@ -122,6 +129,7 @@ class RunLoop {
       write_checkpoint();
       nlohmann::json results = nlohmann::json::object();
       sim_.finish(out_, results);
+      monitors_.finish(results);
       series_file_->flush();
       progress(start, Clock::now(), t_start, steps_start);
       digest_ = state_digest();
@@ -174,6 +182,8 @@ class RunLoop {
     writer.value(frames_.next);
     writer.value(checkpoints_.next);
     sim_.save(writer);
+    writer.tag("monitors");
+    monitors_.save(writer);
     writer.commit();
     checkpoint_time_ = sim_.time();
     checkpoint_step_ = sim_.step_count();
@@ -197,9 +207,18 @@ class RunLoop {
     frames_.next = reader.value<std::uint64_t>();
     checkpoints_.next = reader.value<std::uint64_t>();
     sim_.load(reader);
+    reader.tag("monitors");
+    monitors_.load(reader);
     reader.tag("end");
     out_.log(fmt::format("restarted from {} at t = {:.9g} s, step {}", file.string(), sim_.time(),
                          sim_.step_count()));
+  }
+
+  // The rows of the [[monitors]] due now; the fluid view is built only then.
+  void observe_monitors() {
+    if (!monitors_.due(sim_.time())) return;
+    const auto fluid = sim_.fluid_fields();
+    monitors_.observe(sim_.time(), fluid.get(), sim_.solid_particles());
   }
 
   // Counts the linear solves that did not converge (FVM): a warning in the
@@ -226,6 +245,7 @@ class RunLoop {
 
   int fail(Clock::time_point start, const Failure& failure) {
     if (series_file_) series_file_->flush();
+    monitors_.flush();
     out_.log(fmt::format("{} failure at t = {:.6g} s, step {}: {}", failure.kind, sim_.time(), sim_.step_count(),
                          failure.reason));
     if (checkpoint_step_)
@@ -283,6 +303,7 @@ class RunLoop {
   const Config& config_;
   io::OutputDir& out_;
   const RunOptions& options_;
+  MonitorSet monitors_;
   Schedule series_, frames_, checkpoints_;
   double progress_interval_ = 2.0;
   int frame_ = 0;

@@ -13,6 +13,8 @@
 #include "checkpoint.hpp"
 #include "config.hpp"
 #include "domain.hpp"
+#include "fluid_fields.hpp"
+#include "particle_store.hpp"
 #include "output_dir.hpp"
 #include "unconverged_solves.hpp"
 
@@ -50,6 +52,10 @@ class Simulation {
   // without. The runner then adds the column unconverged_solves (the running
   // total) to series.csv and the total to summary.json, and logs a warning.
   virtual std::optional<UnconvergedSolves> unconverged_solves() const { return std::nullopt; }
+  // What the case's [[monitors]] read (monitor_set.hpp): a view of the fluid
+  // as it is now (nullptr without a fluid) and the spheres (nullptr without).
+  virtual std::unique_ptr<FluidFields> fluid_fields() const { return nullptr; }
+  virtual const dem::ParticleStore* solid_particles() const { return nullptr; }
   virtual void save(io::CheckpointWriter& out) const = 0;
   virtual void load(io::CheckpointReader& in) = 0;
   // Final results: writes profiles, fills the "results" object of summary.json.

@@ -11,6 +11,7 @@
 #include "sph_dem_analysis.hpp"
 #include "sph_dem_fill.hpp"
 #include "sph_dem_probe.hpp"
+#include "sph_fluid_fields.hpp"
 #include "sph_setup.hpp"
 #include "vtk_writer.hpp"
 
@@ -116,6 +117,10 @@ class SphCoupledFluid final : public CoupledFluid {
 
   void observe(const CoupledProbe&, double t) override {
     if (reference_ && t > settings_.release_time) reference_.reset();  // no longer needed
+  }
+
+  std::unique_ptr<FluidFields> fields() const override {
+    return std::make_unique<SphFluidFields>(solver_->particles(), domain_, case_.kernel);
   }
 
   Vec3 mean_fluid_velocity(int axis, double level, double thickness) const override {

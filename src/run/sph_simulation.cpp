@@ -9,6 +9,7 @@
 #include "errors.hpp"
 #include "sph_analysis.hpp"
 #include "sph_checkpoint.hpp"
+#include "sph_fluid_fields.hpp"
 #include "sph_setup.hpp"
 #include "vtk_writer.hpp"
 
@@ -55,6 +56,10 @@ class SphSimulation final : public Simulation {
     last_dt_ = dt;
     if (settling && damping_rate_ > 0.0) solver_.scale_velocities(1.0 / (1.0 + damping_rate_ * dt));
     solver_.check(time_);
+  }
+
+  std::unique_ptr<FluidFields> fluid_fields() const override {
+    return std::make_unique<SphFluidFields>(solver_.particles(), domain_, case_.kernel);
   }
 
   std::vector<std::string> series_columns() const override {
