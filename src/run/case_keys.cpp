@@ -1,5 +1,7 @@
 #include "case_keys.hpp"
 
+#include "simd_choice.hpp"
+
 namespace laden::run {
 
 void declare_case_keys(Schema& schema) {
@@ -11,6 +13,12 @@ void declare_case_keys(Schema& schema) {
       .non_negative();
   schema.real("case.checkpoint_interval", 0.0, "simulated time between checkpoints, s; 0: end_time/10")
       .non_negative();
+  schema
+      .string("case.simd", "portable",
+              "vector lane builds of the SPH pair, fluid-solid and DEM contact loops: portable (AVX2 + FMA, the same "
+              "bits on every x86-64 processor that has them), native (the widest this processor runs), sse2, avx2 "
+              "or avx512")
+      .one_of(simd_choices());
   schema.real("case.progress_interval", 2.0, "wall-clock seconds between progress lines").positive();
 
   schema.string("fluid.method", "none", "fluid solver: none (DEM alone), sph or fvm").one_of({"none", "sph", "fvm"});

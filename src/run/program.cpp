@@ -5,6 +5,7 @@
 #include "domain.hpp"
 #include "fvm_dem_simulation.hpp"
 #include "fvm_simulation.hpp"
+#include "simd_choice.hpp"
 #include "sph_dem_simulation.hpp"
 #include "sph_simulation.hpp"
 
@@ -23,13 +24,21 @@ Schema full_schema() {
 
 SimulationRegistry full_registry() {
   SimulationRegistry registry;
-  registry.add("none", make_dem_simulation);
+  // case.simd (core/simd_choice.hpp) is checked first for every method, also
+  // for one whose loops have no lanes (FVM alone): a width this processor
+  // does not run is an InputError whatever the case.
+  registry.add("none", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
+    return make_dem_simulation(config, domain, out);
+  });
   // SPH alone, or SPH coupled to the DEM when the case has solids.
   registry.add("sph", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
     return case_has_solids(config) ? make_sph_dem_simulation(config, domain, out)
                                         : make_sph_simulation(config, domain, out);
   });
   registry.add("fvm", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
     return case_has_solids(config) ? make_fvm_dem_simulation(config, domain, out)
                                         : make_fvm_simulation(config, domain, out);
   });
