@@ -3,8 +3,10 @@
 // closed by no-slip ghost walls with an open top, under gravity, from a
 // hydrostatic start. Reports particle-steps per second and the resident
 // memory per particle. Args: particles (about 21,000 or 1,000,000), threads.
-// `--profile-steps=N [--particles=P]` runs N steps after the warm-up without
-// the benchmark harness (for valgrind --tool=callgrind, perf and CPU time).
+// `--profile-steps=N [--particles=P] [--lanes=L]` runs N steps after the
+// warm-up without the benchmark harness (for valgrind --tool=callgrind, perf
+// and CPU time), with the pair loop's build of L lanes (2, 4 or 8; default 4,
+// the portable one).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -39,7 +41,7 @@ struct WaterBox {
   FluidParticles particles;
 };
 
-WaterBox water_box(long target) {
+WaterBox water_box(long target, int lanes = 4) {
   const double dx = 0.00533, h = 1.5 * dx, c = 20.0, g = 9.81;
   // nx = ny, nz = nx - 1: 28 x 28 x 27 = 21,168; 100 x 100 x 100 for a million.
   const int nx = static_cast<int>(std::lround(std::cbrt(static_cast<double>(target))));
@@ -61,6 +63,7 @@ WaterBox water_box(long target) {
   p.rates.kinematic_viscosity = 1e-6;
   p.rates.gravity = Vec3{0, 0, -g};
   p.rates.wall_min_distance = 0.25 * dx;
+  p.rates.lanes = lanes;
   p.spacing = dx;
   p.neighbour_skin = 0.2 * h;
   const auto points = fill_lattice({{box.domain.lo, Vec3{nx * dx, nx * dx, nz * dx}, dx}}, 3, nullptr);
@@ -144,8 +147,8 @@ double cpu_seconds() {
 
 // Fixed number of steps of the 21,000-particle box (or --particles), threads
 // from OMP_NUM_THREADS; prints wall and CPU-time rates.
-int profile(long particles, int steps) {
-  WaterBox box = water_box(particles);
+int profile(long particles, int steps, int lanes) {
+  WaterBox box = water_box(particles, lanes);
   const std::size_t n = box.particles.size();
   WcsphSolver solver(box.parameters, make_kernel("cubic_spline", 1.5 * 0.00533, 3), box.domain,
                      walls_from_domain(box.domain), std::move(box.particles));
@@ -157,8 +160,8 @@ int profile(long particles, int steps) {
   const double cpu = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double work = static_cast<double>(n) * steps;
-  std::printf("particles %zu threads %d steps %d pairs/particle %.2f\n", n, omp_get_max_threads(), steps,
-              static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n));
+  std::printf("particles %zu threads %d lanes %d steps %d pairs/particle %.2f\n", n, omp_get_max_threads(), lanes,
+              steps, static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n));
   std::printf("wall %.3f s: %.3e particle-steps/s; cpu %.3f s: %.3e particle-steps per cpu-s\n", wall, work / wall,
               cpu, work / cpu);
   return 0;
@@ -168,12 +171,13 @@ int profile(long particles, int steps) {
 
 int main(int argc, char** argv) {
   long particles = 21000;
-  int steps = 0;
+  int steps = 0, lanes = 4;
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--profile-steps=", 16) == 0) steps = std::atoi(argv[i] + 16);
     if (std::strncmp(argv[i], "--particles=", 12) == 0) particles = std::atol(argv[i] + 12);
+    if (std::strncmp(argv[i], "--lanes=", 8) == 0) lanes = std::atoi(argv[i] + 8);
   }
-  if (steps > 0) return profile(particles, steps);
+  if (steps > 0) return profile(particles, steps, lanes);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -11,6 +11,7 @@
 #include "errors.hpp"
 #include "program.hpp"
 #include "runner.hpp"
+#include "simd_choice.hpp"
 
 namespace fs = std::filesystem;
 using namespace laden;
@@ -64,8 +65,11 @@ int run_case(const CaseOptions& options, const std::string& out_option, int thre
   run_options.threads = omp_get_max_threads();
   if (!restart.empty()) run_options.restart = fs::path(restart);
   std::ofstream(out.file("case.resolved.toml")) << config.resolved_toml();
-  out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), output in {}", LADEN_VERSION, name, options.file,
-                      run_options.threads, out_path.string()));
+  const LaneWidths lanes = lane_widths_from_config(config);
+  out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), case.simd = {} ({} SPH lanes, {} DEM lanes), "
+                      "output in {}",
+                      LADEN_VERSION, name, options.file, run_options.threads, config.string("case.simd"), lanes.sph,
+                      lanes.dem, out_path.string()));
   return run::run_to_end(*simulation, config, out, run_options);
 }
 

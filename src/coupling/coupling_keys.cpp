@@ -1,5 +1,7 @@
 #include "coupling_keys.hpp"
 
+#include "simd_choice.hpp"
+
 namespace laden::coupling {
 
 void declare_coupling_keys(Schema& s) {
@@ -41,6 +43,7 @@ CouplingSettings coupling_settings_from_config(const Config& config, double smoo
   c.pair_skin = config.real("coupling.pair_skin") * smoothing_length;
   c.fraction_matched_fill = config.boolean("coupling.fraction_matched_fill");
   c.kernel = config.string("coupling.kernel");
+  c.lanes = lane_widths_from_config(config).sph;
   return c;
 }
 

@@ -29,10 +29,12 @@ struct CouplingSettings {
   double pair_skin = 0.0;           // skin of the fluid-solid pair list, m
   bool fraction_matched_fill = true;
   std::string kernel;               // kernel of W_ai; empty: the fluid's kernel
+  int lanes = 4;                    // SIMD lanes of the W_ai loops (fluid_solid_lanes.hpp), from case.simd
 };
 
 void declare_coupling_keys(Schema& schema);
-// pair_skin is given in units of the smoothing length h.
+// pair_skin is given in units of the smoothing length h; lanes comes from
+// case.simd (core/simd_choice.hpp), an InputError where it does not run.
 CouplingSettings coupling_settings_from_config(const Config& config, double smoothing_length);
 std::string to_string(CouplingMode mode);
 

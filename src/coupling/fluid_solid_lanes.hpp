@@ -2,7 +2,8 @@
 // the loops of the SPH coupling (eq:fluid-fraction, the sampling of the
 // fluid at the solids): distance under the minimum image, square root and
 // kernel, eight, four or two pairs at a time (AVX-512, AVX2 or SSE2: the
-// builds of sph/pair_lanes.hpp).
+// builds of sph/pair_lanes.hpp, picked by CouplingSettings::lanes from
+// case.simd; generic vector code without the x86 builds).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -25,23 +26,29 @@ struct SampleSums {
 #undef LADEN_SPH_LANES_WIDTH
 #undef LADEN_SPH_LANES_NAMESPACE
 
+#if LADEN_X86_LANES
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
+#endif
 #define LADEN_SPH_LANES_WIDTH 4
 #define LADEN_SPH_LANES_NAMESPACE lanes4
 #include "fluid_solid_lanes_body.hpp"
 #undef LADEN_SPH_LANES_WIDTH
 #undef LADEN_SPH_LANES_NAMESPACE
+#if LADEN_X86_LANES
 #pragma GCC pop_options
 
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512vl,avx512dq,avx2,fma")
+#endif
 #define LADEN_SPH_LANES_WIDTH 8
 #define LADEN_SPH_LANES_NAMESPACE lanes8
 #include "fluid_solid_lanes_body.hpp"
 #undef LADEN_SPH_LANES_WIDTH
 #undef LADEN_SPH_LANES_NAMESPACE
+#if LADEN_X86_LANES
 #pragma GCC pop_options
+#endif
 
 namespace laden::coupling {
 
@@ -51,7 +58,7 @@ inline sph::PeriodicImages periodic_images(const Domain& domain) {
   return images;
 }
 
-// In the build of `lanes` lanes (sph::lane_width).
+// In the build of `lanes` lanes (2, 4 or 8, one this processor runs).
 template <class K>
 void kernel_weights(int lanes, const K& kernel, const Vec3& x, const Vec3* points, const std::uint32_t* index,
                     std::size_t m, const sph::PeriodicImages& images, double* w) {

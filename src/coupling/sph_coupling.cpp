@@ -1,6 +1,10 @@
 #include "sph_coupling.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "sph_force_distribution.hpp"
+#include "vector_units.hpp"
 
 namespace laden::coupling {
 
@@ -10,8 +14,11 @@ SphSolidCoupling::SphSolidCoupling(const sph::Kernel& kernel, const Domain& doma
       domain_(domain),
       settings_(settings),
       drag_(std::move(drag)),
-      fraction_(kernel, domain, settings.wall_correction, settings.min_fluid_fraction),
+      fraction_(kernel, domain, settings.wall_correction, settings.min_fluid_fraction, settings.lanes),
       pairs_(domain, sph::kernel_support(kernel), settings.pair_skin) {
+  if (!sph_lanes_run(settings.lanes, this_processor()))
+    throw std::invalid_argument("CouplingSettings::lanes = " + std::to_string(settings.lanes) +
+                                ": not a fluid-solid lane build this processor runs");
   physics_.fluid_density = fluid_density;
   physics_.fluid_viscosity = fluid_viscosity;
 }
@@ -32,7 +39,8 @@ void SphSolidCoupling::sample(const sph::FluidParticles& fluid, const dem::Parti
                               const Vec3& gravity) {
   refresh(fluid, solids);
   if (eps_.size() != fluid.owned()) update_fluid_fraction(fluid, solids);
-  sample_fluid_at_solids(kernel_, domain_, fluid, eps_, solid_position_, pairs_, samples_, &pair_weight_);
+  sample_fluid_at_solids(kernel_, settings_.lanes, domain_, fluid, eps_, solid_position_, pairs_, samples_,
+                         &pair_weight_);
   sampled_builds_ = pairs_.builds();
   at_solid_.resize(samples_.size());
   for (std::size_t i = 0; i < samples_.size(); ++i)
@@ -48,7 +56,8 @@ void SphSolidCoupling::distribute(const sph::FluidParticles& fluid) {
   if (sampled_builds_ == pairs_.builds() && pair_weight_.size() == pairs_.pair_count())
     distribute_to_fluid(fluid.owned(), pair_weight_, samples_, interaction_force_, pairs_, fluid_force_);
   else
-    distribute_to_fluid(kernel_, domain_, fluid, solid_position_, samples_, interaction_force_, pairs_, fluid_force_);
+    distribute_to_fluid(kernel_, settings_.lanes, domain_, fluid, solid_position_, samples_, interaction_force_, pairs_,
+                        fluid_force_);
 }
 
 void SphSolidCoupling::restore(std::vector<double> eps, const std::vector<Vec3>& fluid_reference,

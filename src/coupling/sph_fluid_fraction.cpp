@@ -9,11 +9,12 @@
 namespace laden::coupling {
 
 SphFluidFraction::SphFluidFraction(const sph::Kernel& kernel, const Domain& domain, WallCorrection correction,
-                                   double min_fraction)
+                                   double min_fraction, int lanes)
     : kernel_(kernel),
       domain_(domain),
       correction_(correction),
       min_fraction_(min_fraction),
+      lanes_(lanes),
       gamma_(kernel, domain.dimension) {}
 
 double SphFluidFraction::wall_factor(const Vec3& x) const {
@@ -33,7 +34,6 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
                                std::vector<double>& eps) const {
   const auto n = static_cast<std::ptrdiff_t>(fluid.size());
   eps.resize(fluid.size());
-  const int lanes = sph::lane_width(0);
   const sph::PeriodicImages images = periodic_images(domain_);
   std::visit(
       [&](const auto& k) {
@@ -47,7 +47,7 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
             double solid = 0.0;  // sum_i V_i W_ai
             if (m > 0) {
               batch.reserve(m);
-              kernel_weights(lanes, k, fluid[a], solids.data(), partners.data(), m, images,
+              kernel_weights(lanes_, k, fluid[a], solids.data(), partners.data(), m, images,
                              batch.w.data());  // 0 beyond the support
               for (std::size_t j = 0; j < m; ++j) solid += solid_volume[partners[j]] * batch.w[j];
             }

@@ -19,7 +19,9 @@ namespace laden::coupling {
 
 class SphFluidFraction {
  public:
-  SphFluidFraction(const sph::Kernel& kernel, const Domain& domain, WallCorrection correction, double min_fraction);
+  // lanes: the build of the W_ai loop (fluid_solid_lanes.hpp), 2, 4 or 8.
+  SphFluidFraction(const sph::Kernel& kernel, const Domain& domain, WallCorrection correction, double min_fraction,
+                   int lanes);
 
   // eps for every fluid particle of the pair list.
   void compute(std::span<const Vec3> fluid, std::span<const Vec3> solids, std::span<const double> solid_volume,
@@ -32,6 +34,7 @@ class SphFluidFraction {
   Domain domain_;
   WallCorrection correction_;
   double min_fraction_;
+  int lanes_;
   WallKernelFraction gamma_;
 };
 

@@ -55,10 +55,9 @@ void distribute_solid_major(std::size_t fluid_count, std::span<const SolidSample
 
 }  // namespace
 
-void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
+void distribute_to_fluid(const sph::Kernel& kernel, int lanes, const Domain& domain, const sph::FluidParticles& fluid,
                          std::span<const Vec3> solids, std::span<const SolidSample> samples,
                          std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force) {
-  const int lanes = sph::lane_width(0);
   const sph::PeriodicImages images = periodic_images(domain);
   std::vector<double> volume(fluid.owned());
   for (std::size_t a = 0; a < fluid.owned(); ++a) volume[a] = fluid.mass[a] / fluid.density[a];

@@ -14,7 +14,8 @@
 
 namespace laden::coupling {
 
-void distribute_to_fluid(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
+// lanes: the build of the W_ai loop (fluid_solid_lanes.hpp), 2, 4 or 8.
+void distribute_to_fluid(const sph::Kernel& kernel, int lanes, const Domain& domain, const sph::FluidParticles& fluid,
                          std::span<const Vec3> solids, std::span<const SolidSample> samples,
                          std::span<const Vec3> interaction, const FluidSolidPairs& pairs, std::vector<Vec3>& force);
 

@@ -7,7 +7,8 @@
 
 namespace laden::coupling {
 
-void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
+void sample_fluid_at_solids(const sph::Kernel& kernel, int lanes, const Domain& domain,
+                            const sph::FluidParticles& fluid,
                             std::span<const double> eps, std::span<const Vec3> solids, const FluidSolidPairs& pairs,
                             std::vector<SolidSample>& samples, std::vector<double>* pair_weights) {
   const auto n = static_cast<std::ptrdiff_t>(solids.size());
@@ -19,7 +20,6 @@ void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, con
   const auto nf = static_cast<std::ptrdiff_t>(fluid.owned());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t a = 0; a < nf; ++a) volume[a] = fluid.mass[a] / fluid.density[a];
-  const int lanes = sph::lane_width(0);
   const sph::PeriodicImages images = periodic_images(domain);
   std::visit(
       [&](const auto& k) {

@@ -26,7 +26,9 @@ struct SolidSample {
 // whatever the coupling mode; in one-way mode the fluid itself keeps eps = 1).
 // pair_weights (optional): V_a W_ai of every pair in the solid-major order of
 // the list (0 outside the support), for the distribution of the same step.
-void sample_fluid_at_solids(const sph::Kernel& kernel, const Domain& domain, const sph::FluidParticles& fluid,
+// lanes: the build of the W_ai loop (fluid_solid_lanes.hpp), 2, 4 or 8.
+void sample_fluid_at_solids(const sph::Kernel& kernel, int lanes, const Domain& domain,
+                            const sph::FluidParticles& fluid,
                             std::span<const double> eps, std::span<const Vec3> solids, const FluidSolidPairs& pairs,
                             std::vector<SolidSample>& samples, std::vector<double>* pair_weights = nullptr);
 

@@ -31,7 +31,11 @@ struct Vec {
   return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
 [[gnu::always_inline]] inline bool any(Mask m) {
-#if LADEN_LANES_WIDTH == 4
+#if !LADEN_X86_LANES
+  bool some = false;
+  for (int l = 0; l < width; ++l) some = some || m[l] != 0;
+  return some;
+#elif LADEN_LANES_WIDTH == 4
   return _mm256_movemask_pd((__m256d)m) != 0;
 #else
   return _mm_movemask_pd((__m128d)m) != 0;
@@ -39,7 +43,11 @@ struct Vec {
 }
 // Correctly rounded, like std::sqrt.
 [[gnu::always_inline]] inline Real sqrt(Real a) {
-#if LADEN_LANES_WIDTH == 4
+#if !LADEN_X86_LANES
+  Real out;
+  for (int l = 0; l < width; ++l) out[l] = __builtin_sqrt(a[l]);
+  return out;
+#elif LADEN_LANES_WIDTH == 4
   return (Real)_mm256_sqrt_pd((__m256d)a);
 #else
   return (Real)_mm_sqrt_pd((__m128d)a);

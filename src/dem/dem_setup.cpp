@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "errors.hpp"
+#include "simd_choice.hpp"
 #include "sphere_generators.hpp"
 
 namespace laden::dem {
@@ -200,6 +201,7 @@ DemSetup setup_from_config(const Config& config, const Domain& domain) {
   st.wall_friction = config.has("dem.wall_friction") ? config.real("dem.wall_friction") : st.friction;
   st.max_contacts = static_cast<std::size_t>(config.integer("dem.max_contacts"));
   st.sort_interval = static_cast<int>(config.integer("dem.sort_interval"));
+  st.lanes = lane_widths_from_config(config).dem;
   return setup;
 }
 

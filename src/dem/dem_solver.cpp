@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -11,6 +13,7 @@
 #include "parallel_chunks.hpp"
 #include "periodic_box.hpp"
 #include "step_kernels.hpp"
+#include "vector_units.hpp"
 
 namespace laden::dem {
 
@@ -23,6 +26,9 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
       box_(domain) {
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("DemSolver: time_step must be > 0");
   if (!(settings_.skin >= 0.0)) throw std::invalid_argument("DemSolver: skin must be >= 0");
+  if (!dem_lanes_run(settings_.lanes, this_processor()))
+    throw std::invalid_argument("DemSolver: lanes = " + std::to_string(settings_.lanes) +
+                                " is not a contact-lane build this processor runs");
   for (int a = 0; a < 3; ++a) any_periodic_ = any_periodic_ || domain_.periodic[a];
   for (const auto& w : domain_.walls) wall_mu_.push_back(w.friction.value_or(settings_.wall_friction));
   clumps_.build(particles_, domain_);
@@ -155,7 +161,8 @@ void DemSolver::compute_forces(double dt_history, double half_kick) {
 template <bool Periodic, class N, class T>
 void DemSolver::pair_forces(const N& normal, const T& tangential, double dt_history) {
   const PairKernel<Periodic, N, T> kernel(normal, tangential, box_, settings_.friction, dt_history, neighbours_,
-                                          pair_damping_, wall_damping_, domain_.walls, wall_mu_, particles_);
+                                          pair_damping_, wall_damping_, domain_.walls, wall_mu_, particles_,
+                                          settings_.lanes);
   const auto n = static_cast<std::ptrdiff_t>(particles_.owned());
   if (n < serial_below || omp_get_max_threads() == 1) {
     kernel.run(static_cast<std::size_t>(n), 0, 1);

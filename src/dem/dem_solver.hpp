@@ -34,6 +34,7 @@ struct SolverSettings {
   double wall_friction = 0.5;    // sphere-wall, for walls without their own
   std::size_t max_contacts = 32; // per sphere, beyond that: NumericalError
   int sort_interval = 1;         // sort by cell every N neighbour rebuilds, 0 = never
+  int lanes = 4;                 // contact lanes (contact_lanes.hpp): 2 or 4, from case.simd; the same bits either way
 };
 
 struct ContactCounts {
@@ -45,7 +46,9 @@ struct ContactCounts {
 class DemSolver {
  public:
   // Builds clumps from the spheres' clump indices, the neighbour list and the
-  // forces at t = 0. Throws InputError (e.g. a periodic axis too short).
+  // forces at t = 0. Throws InputError (e.g. a periodic axis too short);
+  // std::invalid_argument for settings no case can give (lanes that do not
+  // run here: case.simd is checked before).
   DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles);
 
   // One velocity-Verlet step of dt. Throws NumericalError on NaN, a sphere

@@ -160,7 +160,7 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
         constexpr bool periodic = decltype(periodic_tag)::value;
         const PairKernel<periodic, std::decay_t<decltype(normal)>, std::decay_t<decltype(tangential)>> pairs(
             normal, tangential, box, settings_.friction, dt, neighbours_, pair_damping_, wall_damping_,
-            domain_.walls, wall_mu_, p);
+            domain_.walls, wall_mu_, p, settings_.lanes);
         GatherKernel gather(neighbours_, p, settings_.gravity, max_contacts);
         const FreeSphereUpdate update(p, box, dt, max_contacts);
         const std::size_t begin = static_cast<std::size_t>(n * tid / nt);

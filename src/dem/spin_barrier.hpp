@@ -20,6 +20,15 @@
 
 namespace laden::dem {
 
+// A hint to the core that this thread spins: x86 pause, Arm yield, else nothing.
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__) || defined(__arm__)
+  __asm__ __volatile__("yield");
+#endif
+}
+
 class SpinBarrier {
  public:
   explicit SpinBarrier(int threads) : threads_(threads) {}
@@ -34,7 +43,7 @@ class SpinBarrier {
     }
     for (int spins = 0; spins < spin_limit; ++spins) {
       if (generation_.load(std::memory_order_acquire) != generation) return;
-      __builtin_ia32_pause();
+      pause();
     }
     while (generation_.load(std::memory_order_acquire) == generation)
       generation_.wait(generation, std::memory_order_acquire);

@@ -54,10 +54,11 @@ struct PairKernel {
   const Vec3* v;
   const Vec3* w;
   const double* radius;
+  int lanes;  // the contact-lane build (contact_lanes.hpp): 2 or 4, one this processor runs
 
   PairKernel(const Normal& n, const Tangential& t, const PeriodicBox& b, double mu_, double dt, NeighbourList& list,
              const std::vector<double>& pair_c, const std::vector<double>& wall_c, const std::vector<WallPlane>& walls,
-             const std::vector<double>& wall_mu_, const ParticleStore& p)
+             const std::vector<double>& wall_mu_, const ParticleStore& p, int lanes_ = 4)
       : normal(n), tangential(t), box(b), mu(mu_), dt_history(dt),
         start(list.start().data()), partner(list.partner().data()),
         pair_owner(list.pair_owner().data()), history(list.history().data()), pair_force(list.pair_force().data()),
@@ -66,7 +67,8 @@ struct PairKernel {
         wall_owner(list.wall_owner().data()), wall_history(list.wall_history().data()), wall_force(list.wall_force().data()),
         wall_cross(list.wall_n_cross_ft().data()), wall_touching(list.wall_touching().data()),
         wall_damping(wall_c.data()), planes(walls.data()), wall_mu(wall_mu_.data()),
-        x(p.position.data()), v(p.velocity.data()), w(p.angular_velocity.data()), radius(p.radius.data()) {}
+        x(p.position.data()), v(p.velocity.data()), w(p.angular_velocity.data()), radius(p.radius.data()),
+        lanes(lanes_) {}
 
   // Pair k = (i, j), n from j to i: force on i and n x F_t into slot k.
   [[gnu::always_inline]] void pair(std::uint32_t k) const {
@@ -112,13 +114,13 @@ struct PairKernel {
   }
 
   // Pairs [k, k_end): blocks of lanes (contact_lanes.hpp), the rest one by one.
-  [[gnu::target("avx2"), gnu::noinline]] void pairs_avx2(std::size_t k, std::size_t k_end) const {
+  [[LADEN_DEM_LANES4_TARGET, gnu::noinline]] void pairs_lanes4(std::size_t k, std::size_t k_end) const {
     const PairKernel local = *this;  // see run()
     for (; k + lanes4::width <= k_end; k += lanes4::width)
       lanes4::pair_block<Periodic>(local, static_cast<std::uint32_t>(k));
     for (; k < k_end; ++k) local.pair(static_cast<std::uint32_t>(k));
   }
-  [[gnu::noinline]] void pairs_sse2(std::size_t k, std::size_t k_end) const {
+  [[gnu::noinline]] void pairs_lanes2(std::size_t k, std::size_t k_end) const {
     const PairKernel local = *this;  // see run()
     for (; k + lanes2::width <= k_end; k += lanes2::width)
       lanes2::pair_block<Periodic>(local, static_cast<std::uint32_t>(k));
@@ -137,10 +139,10 @@ struct PairKernel {
     const std::size_t pairs = start[n], total = pairs + wall_start[n];
     const std::size_t lo = total * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
     const std::size_t hi = total * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
-    if (__builtin_cpu_supports("avx2"))
-      local.pairs_avx2(std::min(lo, pairs), std::min(hi, pairs));
+    if (local.lanes == 4)
+      local.pairs_lanes4(std::min(lo, pairs), std::min(hi, pairs));
     else
-      local.pairs_sse2(std::min(lo, pairs), std::min(hi, pairs));
+      local.pairs_lanes2(std::min(lo, pairs), std::min(hi, pairs));
     for (std::size_t c = std::max(lo, pairs) - pairs, c_end = std::max(hi, pairs) - pairs; c < c_end; ++c)
       local.wall(static_cast<std::uint32_t>(c));
   }

@@ -9,6 +9,7 @@
 
 #include "csv_writer.hpp"
 #include "errors.hpp"
+#include "simd_choice.hpp"
 #include "vtk_writer.hpp"
 
 namespace laden::run {
@@ -224,6 +225,8 @@ class RunLoop {
     summary["laden_version"] = options_.version;
     summary["fluid_method"] = config_.string("fluid.method");
     summary["threads"] = options_.threads;
+    if (const auto lanes = lane_widths(config_.string("case.simd"), this_processor()))  // what case.simd ran
+      summary["simd_lanes"] = {{"sph", lanes->sph}, {"dem", lanes->dem}};
     summary["time"] = sim_.time();
     summary["steps"] = sim_.step_count();
     summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - start).count();

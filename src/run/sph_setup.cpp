@@ -7,6 +7,7 @@
 
 #include "errors.hpp"
 #include "lattice.hpp"
+#include "simd_choice.hpp"
 
 namespace laden::run {
 
@@ -71,6 +72,7 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   p.rates.artificial_viscosity = config.real("sph.artificial_viscosity");
   p.rates.tangential_pressure_gradient = config.boolean("sph.wall.tangential_pressure_gradient");
   p.rates.wall_min_distance = config.real("sph.wall.min_distance") * c.spacing;
+  p.rates.lanes = lane_widths_from_config(config).sph;
   p.spacing = c.spacing;
   p.neighbour_skin = config.real("sph.neighbour_skin") * c.smoothing_length;
   p.time_step.cfl = config.real("sph.dt.cfl");

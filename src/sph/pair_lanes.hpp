@@ -1,14 +1,20 @@
 // The fluid pair loop with the pair terms evaluated in SIMD lanes (GCC
-// vector extensions), in two builds: lanes2, two lanes in SSE2 registers (the
-// x86-64 baseline), and lanes4, four lanes in AVX2 registers with fused
-// multiply-add, compiled for that target (#pragma GCC target) and chosen at
-// run time when the processor has both (rate_evaluator.cpp). Per pack of four
-// pairs the partners' eight fields come in with two loads per pair and two
-// 4 x 4 transposes, and the partners' rates go back with one transpose and
-// one load-add-store per pair. The two builds differ in rounding only (FMA,
-// and the order in which a particle's pair terms are summed).
+// vector extensions), in three builds: lanes2, two lanes in SSE2 registers
+// (the x86-64 baseline), lanes4, four lanes in AVX2 registers with fused
+// multiply-add, and lanes8, eight lanes in AVX-512 registers, each compiled
+// for its target (#pragma GCC target) and picked by RateParameters::lanes
+// (case.simd, core/simd_choice.hpp). Per pack of four pairs the partners'
+// eight fields come in with two loads per pair and two 4 x 4 transposes, and
+// the partners' rates go back with one transpose and one load-add-store per
+// pair. The builds differ in rounding only (FMA, and the order in which a
+// particle's pair terms are summed). Without the x86 builds
+// (LADEN_X86_LANES = 0, core/vector_units.hpp) the three widths are generic
+// vector code for the compiler's default target.
 #pragma once
+#include "vector_units.hpp"
+#if LADEN_X86_LANES
 #include <immintrin.h>
+#endif
 
 #include <cstddef>
 #include <cstdint>
@@ -31,19 +37,6 @@ struct PeriodicImages {
   }
 };
 
-// True when the AVX2 + FMA builds can run here.
-inline bool has_avx2_fma() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
-// True when the AVX-512 build can run here.
-inline bool has_avx512() {
-  return has_avx2_fma() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-         __builtin_cpu_supports("avx512dq");
-}
-// The widest build that runs here, or `asked` (2, 4 or 8) when it runs too; 0 asks for the widest.
-inline int lane_width(int asked) {
-  const int widest = has_avx512() ? 8 : has_avx2_fma() ? 4 : 2;
-  return asked >= 2 && asked <= widest ? asked : widest;
-}
-
 }  // namespace laden::sph
 
 #define LADEN_SPH_LANES_WIDTH 2
@@ -56,19 +49,27 @@ inline int lane_width(int asked) {
 #define LADEN_SPH_LANES_WIDTH 4
 #define LADEN_SPH_LANES_NAMESPACE lanes4
 #include "pair_lanes_pack.hpp"
+#if LADEN_X86_LANES
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
+#endif
 #include "pair_lanes_body.hpp"
 #undef LADEN_SPH_LANES_WIDTH
 #undef LADEN_SPH_LANES_NAMESPACE
+#if LADEN_X86_LANES
 #pragma GCC pop_options
+#endif
 
 #define LADEN_SPH_LANES_WIDTH 8
 #define LADEN_SPH_LANES_NAMESPACE lanes8
 #include "pair_lanes_pack.hpp"
+#if LADEN_X86_LANES
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512vl,avx512dq,avx2,fma")
+#endif
 #include "pair_lanes_body.hpp"
 #undef LADEN_SPH_LANES_WIDTH
 #undef LADEN_SPH_LANES_NAMESPACE
+#if LADEN_X86_LANES
 #pragma GCC pop_options
+#endif

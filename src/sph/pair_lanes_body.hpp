@@ -7,7 +7,11 @@
 namespace laden::sph::LADEN_SPH_LANES_NAMESPACE {
 
 [[gnu::always_inline]] inline Pack pack_sqrt(Pack x) {
-#if LADEN_SPH_LANES_WIDTH == 8
+#if !LADEN_X86_LANES
+  Real out;  // correctly rounded per lane, like the instructions below
+  for (int l = 0; l < width; ++l) out[l] = __builtin_sqrt(x.v[l]);
+  return Pack(out);
+#elif LADEN_SPH_LANES_WIDTH == 8
   return Pack((Real)_mm512_mask_sqrt_pd((__m512d)x.v, 0xff, (__m512d)x.v));  // _mm512_sqrt_pd: a false -Wmaybe-uninitialized in GCC 12
 #elif LADEN_SPH_LANES_WIDTH == 4
   return Pack((Real)_mm256_sqrt_pd((__m256d)x.v));
@@ -152,7 +156,7 @@ template <class T>
 #endif
 }
 
-#if LADEN_SPH_LANES_WIDTH >= 4
+#if LADEN_SPH_LANES_WIDTH >= 4 && LADEN_X86_LANES
 // The lane orders that move the selected doubles (as pairs of 32-bit lanes)
 // or 32-bit indices of a 4-lane pack to its front, for each 4-bit mask.
 struct CompactionTable {
@@ -255,7 +259,7 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
   const Vec3 hydrostatic = c.diffusion.hydrostatic;
   const double artificial_coefficient = c.artificial.coefficient, eta2 = c.artificial.eta2;
   const bool with_artificial = artificial_coefficient > 0.0;
-#if LADEN_SPH_LANES_WIDTH >= 4
+#if LADEN_SPH_LANES_WIDTH >= 4 && LADEN_X86_LANES
   PeriodicImages images;
   for (int axis = 0; axis < 3; ++axis)
     images.set(axis, c.any_periodic && c.periodic[axis], c.length[axis]);
@@ -267,7 +271,7 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
     std::size_t m = 0;
     std::uint32_t k = start[a];
     const std::uint32_t end = start[a + 1];
-#if LADEN_SPH_LANES_WIDTH >= 4
+#if LADEN_SPH_LANES_WIDTH >= 4 && LADEN_X86_LANES
     m = inside_support_packs(pa.position, partner, k, end, in, images, support2, bp, bx, by, bz, br2);
 #endif
     for (; k < end; ++k) {

@@ -5,13 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 #include "pair_lanes.hpp"
+#include "vector_units.hpp"
 
 namespace laden::sph {
 
 RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters)
-    : kernel_(kernel), domain_(domain), parameters_(parameters) {}
+    : kernel_(kernel), domain_(domain), parameters_(parameters) {
+  if (!sph_lanes_run(parameters_.lanes, this_processor()))
+    throw std::invalid_argument("RateParameters::lanes = " + std::to_string(parameters_.lanes) +
+                                ": not a pair-loop build this processor runs");
+}
 
 void RateEvaluator::PairBatch::resize(std::size_t size) {
   for (auto* v : {&dx, &dy, &dz, &r2, &F}) v->resize(size);
@@ -62,7 +69,7 @@ void RateEvaluator::pair_loop(const K& kernel_in, const NeighbourList& list, std
   shared.wall_index = wall_index_.data();
   shared.near_wall = near_wall_.data();
   thread_batches_.resize(threads);
-  const int lanes = lane_width(parameters_.lanes);
+  const int lanes = parameters_.lanes;
 
 #pragma omp parallel num_threads(threads)
   {

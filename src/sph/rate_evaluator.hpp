@@ -31,11 +31,15 @@ struct RateParameters {
   double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
   double artificial_viscosity = 0.0;  // alpha of Monaghan's artificial viscosity (pair_terms.hpp); 0: off
   bool tangential_pressure_gradient = true;  // ghost pressure follows the fluid's gradient along the wall
-  int lanes = 0;  // SIMD lanes of the pair loop (pair_lanes.hpp): 0 the widest the processor runs, else 2, 4 or 8
+  // SIMD lanes of the pair loop (pair_lanes.hpp): 2, 4 or 8, a build the
+  // processor runs (case.simd, core/simd_choice.hpp); 4 is "portable".
+  int lanes = 4;
 };
 
 class RateEvaluator {
  public:
+  // Throws std::invalid_argument when parameters.lanes is not a build this
+  // processor runs (the case's case.simd is checked before, as an InputError).
   RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters);
 
   void evaluate(FluidParticles& particles, const NeighbourList& list, const std::vector<WallSurface>& walls,

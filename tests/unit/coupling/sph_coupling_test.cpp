@@ -17,9 +17,13 @@
 #include "sph_solid_pairs.hpp"
 #include "sph_solid_sampling.hpp"
 #include "sph_wall_kernel_fraction.hpp"
+#include "vector_units.hpp"
 
 namespace laden::coupling {
 namespace {
+
+// The portable build of the fluid-solid lanes where it runs, else SSE2.
+int lanes_here() { return sph_lanes_run(4, this_processor()) ? 4 : 2; }
 
 // Integral of the 3D cubic spline over the half-space at distance y, by quadrature.
 double cubic_half_space(double y, double h) {
@@ -124,7 +128,7 @@ TEST(SphFluidFraction, UniformLatticeGivesTheVolumeFraction) {
   std::vector<double> volume(solids.size(), std::numbers::pi / 6.0 * d * d * d);
   FluidSolidPairs pairs(domain, sph::kernel_support(kernel), 0.001);
   pairs.build(fluid, solids);
-  SphFluidFraction fraction(kernel, domain, WallCorrection::nearest, 0.01);
+  SphFluidFraction fraction(kernel, domain, WallCorrection::nearest, 0.01, lanes_here());
   std::vector<double> eps;
   fraction.compute(fluid, solids, volume, pairs, eps);
   const double expected = 1.0 - volume[0] / (s * s * s);
@@ -149,8 +153,8 @@ TEST(SphFluidFraction, WallCorrectionRestoresTheBulkValueNearAWall) {
   pairs.build(fluid, solids);
   const double bulk = 1.0 - volume[0] / (s * s * s);
   std::vector<double> corrected, raw;
-  SphFluidFraction(kernel, domain, WallCorrection::nearest, 0.01).compute(fluid, solids, volume, pairs, corrected);
-  SphFluidFraction(kernel, domain, WallCorrection::none, 0.01).compute(fluid, solids, volume, pairs, raw);
+  SphFluidFraction(kernel, domain, WallCorrection::nearest, 0.01, lanes_here()).compute(fluid, solids, volume, pairs, corrected);
+  SphFluidFraction(kernel, domain, WallCorrection::none, 0.01, lanes_here()).compute(fluid, solids, volume, pairs, raw);
   for (std::size_t a = 0; a < fluid.size(); ++a) {
     EXPECT_NEAR(corrected[a], bulk, 0.03 * bulk) << "z = " << fluid[a].z;
     EXPECT_GE(raw[a], corrected[a] - 1e-12);
@@ -182,7 +186,7 @@ TEST(SphSolidSampling, NormalisedInterpolationReproducesConstantsAndLinearFields
   SmallSystem s;
   std::vector<double> eps(s.fluid.size(), 0.8);
   std::vector<SolidSample> samples;
-  sample_fluid_at_solids(s.kernel, s.domain, s.fluid, eps, s.solids, s.pairs, samples);
+  sample_fluid_at_solids(s.kernel, lanes_here(), s.domain, s.fluid, eps, s.solids, s.pairs, samples);
   ASSERT_EQ(samples.size(), 3u);
   for (const auto& sample : samples) {
     EXPECT_GT(sample.weight, 0.9);
@@ -197,10 +201,10 @@ TEST(SphForceDistribution, ReactionBalancesTheInteractionForcesExactly) {
   SmallSystem s;
   std::vector<double> eps(s.fluid.size(), 1.0);
   std::vector<SolidSample> samples;
-  sample_fluid_at_solids(s.kernel, s.domain, s.fluid, eps, s.solids, s.pairs, samples);
+  sample_fluid_at_solids(s.kernel, lanes_here(), s.domain, s.fluid, eps, s.solids, s.pairs, samples);
   const std::vector<Vec3> interaction{{0.1, -0.2, 0.3}, {-1e-3, 2e-3, 5e-4}, {0.0, 0.0, -0.7}};
   std::vector<Vec3> force;
-  distribute_to_fluid(s.kernel, s.domain, s.fluid, s.solids, samples, interaction, s.pairs, force);
+  distribute_to_fluid(s.kernel, lanes_here(), s.domain, s.fluid, s.solids, samples, interaction, s.pairs, force);
   Vec3 total;
   for (const auto& f : force) total += f;
   const Vec3 expected = -1.0 * (interaction[0] + interaction[1] + interaction[2]);
@@ -214,11 +218,11 @@ TEST(SphForceDistribution, StoredSamplingWeightsGiveTheSameForcesAsTheKernel) {
   std::vector<double> eps(s.fluid.size(), 0.9);
   std::vector<SolidSample> samples;
   std::vector<double> weights;
-  sample_fluid_at_solids(s.kernel, s.domain, s.fluid, eps, s.solids, s.pairs, samples, &weights);
+  sample_fluid_at_solids(s.kernel, lanes_here(), s.domain, s.fluid, eps, s.solids, s.pairs, samples, &weights);
   ASSERT_EQ(weights.size(), s.pairs.pair_count());
   const std::vector<Vec3> interaction{{0.1, -0.2, 0.3}, {-1e-3, 2e-3, 5e-4}, {0.0, 0.0, -0.7}};
   std::vector<Vec3> by_kernel, by_weights;
-  distribute_to_fluid(s.kernel, s.domain, s.fluid, s.solids, samples, interaction, s.pairs, by_kernel);
+  distribute_to_fluid(s.kernel, lanes_here(), s.domain, s.fluid, s.solids, samples, interaction, s.pairs, by_kernel);
   distribute_to_fluid(s.fluid.owned(), weights, samples, interaction, s.pairs, by_weights);
   ASSERT_EQ(by_kernel.size(), by_weights.size());
   std::size_t nonzero = 0;
@@ -243,6 +247,59 @@ TEST(CouplingInteractionForce, AtRestOnlyBuoyancyRemainsAndDragIsDividedByEps) {
   EXPECT_NEAR(moving.interaction.z, fd.z / 0.8 + V * 1000.0 * 9.81, 1e-14);
   const auto dry = interaction_force(drag, FluidAtSolid{false, 1.0, Vec3{}}, Vec3{0, 0, -1}, d, V, physics);
   EXPECT_DOUBLE_EQ(norm(dry.interaction), 0.0);
+}
+
+}  // namespace
+}  // namespace laden::coupling
+
+namespace laden::coupling {
+namespace {
+
+// Every build of the fluid-solid lanes that runs here (2, 4, 8) gives the
+// sampling sums, the stored weights, eps_a and the reaction forces of the
+// SSE2 build to rounding: the builds differ in FMA and in the order of the sums.
+TEST(FluidSolidLanes, EveryWidthGivesTheSameSumsToRounding) {
+  SmallSystem s;
+  std::vector<double> eps(s.fluid.size());
+  for (std::size_t a = 0; a < eps.size(); ++a) eps[a] = 0.7 + 0.3 * std::sin(static_cast<double>(a));
+  const std::vector<Vec3> interaction{{0.1, -0.2, 0.3}, {-1e-3, 2e-3, 5e-4}, {0.0, 0.0, -0.7}};
+  std::vector<double> solid_volume(s.solids.size(), 1e-7);  // sum_i V_i W_ai up to about 0.06
+  struct Result {
+    std::vector<SolidSample> samples;
+    std::vector<double> weights, fraction;
+    std::vector<Vec3> force;
+  };
+  const auto run = [&](int lanes) {
+    Result r;
+    sample_fluid_at_solids(s.kernel, lanes, s.domain, s.fluid, eps, s.solids, s.pairs, r.samples, &r.weights);
+    distribute_to_fluid(s.kernel, lanes, s.domain, s.fluid, s.solids, r.samples, interaction, s.pairs, r.force);
+    SphFluidFraction(s.kernel, s.domain, WallCorrection::nearest, 0.01, lanes)
+        .compute(s.fluid.position, s.solids, solid_volume, s.pairs, r.fraction);
+    return r;
+  };
+  const Result sse2 = run(2);
+  int widths = 0;
+  for (int lanes : {4, 8}) {
+    if (!sph_lanes_run(lanes, this_processor())) continue;
+    ++widths;
+    SCOPED_TRACE(lanes);
+    const Result wide = run(lanes);
+    for (std::size_t i = 0; i < sse2.samples.size(); ++i) {
+      EXPECT_NEAR(wide.samples[i].weight, sse2.samples[i].weight, 1e-13 * sse2.samples[i].weight);
+      EXPECT_NEAR(wide.samples[i].fluid_fraction, sse2.samples[i].fluid_fraction, 1e-13);
+      EXPECT_LT(norm(wide.samples[i].fluid_velocity - sse2.samples[i].fluid_velocity), 1e-13);
+    }
+    double largest = 0.0;
+    for (double w : sse2.weights) largest = std::max(largest, w);
+    ASSERT_GT(largest, 0.0);
+    for (std::size_t k = 0; k < sse2.weights.size(); ++k)
+      EXPECT_NEAR(wide.weights[k], sse2.weights[k], 1e-13 * largest) << "pair " << k;
+    for (std::size_t a = 0; a < sse2.fraction.size(); ++a) {
+      EXPECT_NEAR(wide.fraction[a], sse2.fraction[a], 1e-13) << "fluid particle " << a;
+      EXPECT_LT(norm(wide.force[a] - sse2.force[a]), 1e-13) << "fluid particle " << a;
+    }
+  }
+  if (widths == 0) GTEST_SKIP() << "only the SSE2 build runs here";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "dem_test_support.hpp"
 #include "step_kernels.hpp"
+#include "vector_units.hpp"
 
 namespace laden::dem {
 namespace {
@@ -46,9 +47,9 @@ PairSlots evaluate(Path path, const ContactModel& model, const Domain& domain, c
     if (path == Path::scalar)
       for (std::size_t k = 0; k < pairs; ++k) kernel.pair(static_cast<std::uint32_t>(k));
     else if (path == Path::sse2)
-      kernel.pairs_sse2(0, pairs);
+      kernel.pairs_lanes2(0, pairs);
     else
-      kernel.pairs_avx2(0, pairs);
+      kernel.pairs_lanes4(0, pairs);
   });
   return {list.history(), list.pair_force(), list.pair_n_cross_ft(), list.touching()};
 }
@@ -104,7 +105,7 @@ TEST(DemContactLanes, Sse2AndAvx2LanesGiveTheScalarBits) {
   EXPECT_TRUE(same_bits(scalar.force, sse2.force));
   EXPECT_TRUE(same_bits(scalar.cross, sse2.cross));
   EXPECT_TRUE(same_bits(scalar.touching, sse2.touching));
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 here: the SSE2 lanes were checked";
+  if (!dem_lanes_run(4, this_processor())) GTEST_SKIP() << "no AVX2 here: the SSE2 lanes were checked";
   const PairSlots avx2 = evaluate(Path::avx2, model, domain, p, list, damping, mu, dt);
   EXPECT_TRUE(same_bits(scalar.history, avx2.history));
   EXPECT_TRUE(same_bits(scalar.force, avx2.force));

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "pair_lanes.hpp"
+#include "vector_units.hpp"
 #include "wcsph_solver.hpp"
 
 using namespace laden;
@@ -69,11 +70,12 @@ FluidParticles rates_with(int lanes, const std::string& kernel_name) {
 }  // namespace
 
 TEST(PairLanes, SseAvx2AndAvx512BuildsGiveTheSameRates) {
-  if (!(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))) GTEST_SKIP() << "no AVX2 + FMA here";
+  if (!sph_lanes_run(4, this_processor())) GTEST_SKIP() << "no AVX2 + FMA here";
   for (const std::string kernel : {"cubic_spline", "quintic_spline", "wendland_c2"}) {
     SCOPED_TRACE(kernel);
-    const bool wide = lane_width(8) == 8;  // else the AVX-512 build is not run here (rates_with(8) gives 4)
-    const FluidParticles sse = rates_with(2, kernel), avx = rates_with(4, kernel), avx512 = rates_with(8, kernel);
+    const bool wide = sph_lanes_run(8, this_processor());  // else the AVX-512 build does not run here
+    const FluidParticles sse = rates_with(2, kernel), avx = rates_with(4, kernel);
+    const FluidParticles avx512 = wide ? rates_with(8, kernel) : avx;
     double acceleration_scale = 0.0, density_scale = 0.0;
     for (std::size_t a = 0; a < sse.size(); ++a) {
       acceleration_scale = std::max(acceleration_scale, norm(sse.acceleration[a]));
@@ -89,4 +91,56 @@ TEST(PairLanes, SseAvx2AndAvx512BuildsGiveTheSameRates) {
       EXPECT_NEAR(sse.density_rate[a], avx512.density_rate[a], 1e-12 * density_scale) << "particle " << a;
     }
   }
+}
+
+namespace {
+
+// The state after `steps` steps of the jittered column in the build of `lanes` lanes.
+FluidParticles run_with(int lanes, int steps) {
+  WcsphParameters parameters;
+  parameters.rates.eos = {rho0, c, 7.0, 0.0};
+  parameters.rates.kinematic_viscosity = 1e-3;
+  parameters.rates.gravity = Vec3{0, 0, -9.81};
+  parameters.rates.density_diffusion = 0.1;
+  parameters.rates.artificial_viscosity = 0.05;
+  parameters.rates.wall_min_distance = 0.25 * dx;
+  parameters.rates.lanes = lanes;
+  parameters.spacing = dx;
+  parameters.neighbour_skin = 0.2 * 1.5 * dx;
+  const Domain domain = column();
+  WcsphSolver solver(parameters, make_kernel("cubic_spline", 1.5 * dx, 3), domain, walls_from_domain(domain),
+                     jittered_fluid(11));
+  solver.initialize();
+  for (int s = 0; s < steps; ++s) solver.advance(solver.stable_time_step());
+  return solver.particles();
+}
+
+}  // namespace
+
+// case.simd changes the bits, not the physics: after 20 steps every pair of
+// widths that runs here agrees on densities and velocities to rounding.
+TEST(PairLanes, ShortRunsOfEveryWidthAgreeToRounding) {
+  std::vector<int> widths;
+  for (int lanes : {2, 4, 8})
+    if (sph_lanes_run(lanes, this_processor())) widths.push_back(lanes);
+  if (widths.size() < 2) GTEST_SKIP() << "only one build runs here";
+  std::vector<FluidParticles> states;
+  for (int lanes : widths) states.push_back(run_with(lanes, 20));
+  double speed_scale = 0.0;
+  for (const auto& v : states[0].velocity) speed_scale = std::max(speed_scale, norm(v));
+  ASSERT_GT(speed_scale, 0.01);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    for (std::size_t j = i + 1; j < states.size(); ++j) {
+      SCOPED_TRACE(std::to_string(widths[i]) + " and " + std::to_string(widths[j]) + " lanes");
+      const FluidParticles &a = states[i], &b = states[j];
+      ASSERT_EQ(a.size(), b.size());
+      bool some_bits_differ = false;
+      for (std::size_t p = 0; p < a.size(); ++p) {
+        EXPECT_NEAR(a.density[p], b.density[p], 1e-10 * a.density[p]) << "particle " << p;
+        EXPECT_LT(norm(a.velocity[p] - b.velocity[p]), 1e-9 * speed_scale) << "particle " << p;
+        EXPECT_LT(norm(a.position[p] - b.position[p]), 1e-12 * dx) << "particle " << p;
+        some_bits_differ = some_bits_differ || a.density[p] != b.density[p] || !(a.velocity[p] == b.velocity[p]);
+      }
+      EXPECT_TRUE(some_bits_differ) << "the builds should differ in rounding (else the test compares one build)";
+    }
 }
