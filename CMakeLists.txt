@@ -16,6 +16,17 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(LADEN_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The vector lanes (docs/architecture.md, "Vector lanes"): on other processors
+# than x86 no contraction into FMA, as x86's baseline has none, so the DEM's
+# lanes stay bit for bit the scalar law there too.
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86)$")
+  add_compile_options(-ffp-contract=off)
+endif()
+option(LADEN_GENERIC_LANES "Only the generic vector-lane builds, also on x86 (the path of other processors)" OFF)
+if(LADEN_GENERIC_LANES)
+  add_compile_definitions(LADEN_GENERIC_LANES)
+  add_compile_options(-Wno-psabi)  # on x86: packs of 4 and 8 lanes passed without AVX (inlined, no call ABI)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)

@@ -58,7 +58,12 @@ struct Vec {
   return (Real)((Mask)a & (Mask{} + INT64_MAX));
 }
 
-// Lane l holds base[index[l]].
+// Lane l holds base[index[l]]. Every lane is written, but GCC 12 for aarch64
+// warns (-Wmaybe-uninitialized, also with `Vec out{}`).
+#if !LADEN_X86_LANES
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 [[gnu::always_inline]] inline Vec gather(const Vec3* base, const std::uint32_t* index) {
   Vec out;
   for (int l = 0; l < width; ++l) {
@@ -69,6 +74,9 @@ struct Vec {
   }
   return out;
 }
+#if !LADEN_X86_LANES
+#pragma GCC diagnostic pop
+#endif
 [[gnu::always_inline]] inline Real gather(const double* base, const std::uint32_t* index) {
   Real out;
   for (int l = 0; l < width; ++l) out[l] = base[index[l]];
