@@ -31,7 +31,11 @@ struct Vec {
   return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
 [[gnu::always_inline]] inline bool any(Mask m) {
-#if LADEN_LANES_WIDTH == 4
+#if !LADEN_X86_LANES
+  bool some = false;
+  for (int l = 0; l < width; ++l) some = some || m[l] != 0;
+  return some;
+#elif LADEN_LANES_WIDTH == 4
   return _mm256_movemask_pd((__m256d)m) != 0;
 #else
   return _mm_movemask_pd((__m128d)m) != 0;
@@ -39,7 +43,11 @@ struct Vec {
 }
 // Correctly rounded, like std::sqrt.
 [[gnu::always_inline]] inline Real sqrt(Real a) {
-#if LADEN_LANES_WIDTH == 4
+#if !LADEN_X86_LANES
+  Real out;
+  for (int l = 0; l < width; ++l) out[l] = __builtin_sqrt(a[l]);
+  return out;
+#elif LADEN_LANES_WIDTH == 4
   return (Real)_mm256_sqrt_pd((__m256d)a);
 #else
   return (Real)_mm_sqrt_pd((__m128d)a);
@@ -50,7 +58,12 @@ struct Vec {
   return (Real)((Mask)a & (Mask{} + INT64_MAX));
 }
 
-// Lane l holds base[index[l]].
+// Lane l holds base[index[l]]. Every lane is written, but GCC 12 for aarch64
+// warns (-Wmaybe-uninitialized, also with `Vec out{}`).
+#if !LADEN_X86_LANES
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 [[gnu::always_inline]] inline Vec gather(const Vec3* base, const std::uint32_t* index) {
   Vec out;
   for (int l = 0; l < width; ++l) {
@@ -61,6 +74,9 @@ struct Vec {
   }
   return out;
 }
+#if !LADEN_X86_LANES
+#pragma GCC diagnostic pop
+#endif
 [[gnu::always_inline]] inline Real gather(const double* base, const std::uint32_t* index) {
   Real out;
   for (int l = 0; l < width; ++l) out[l] = base[index[l]];

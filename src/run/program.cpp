@@ -5,6 +5,7 @@
 #include "domain.hpp"
 #include "fvm_simulation.hpp"
 #include "monitor_keys.hpp"
+#include "simd_choice.hpp"
 #include "sph_simulation.hpp"
 
 namespace laden::run {
@@ -25,14 +26,22 @@ Schema full_schema() {
 
 SimulationRegistry full_registry() {
   SimulationRegistry registry;
-  registry.add("none", make_coupled_simulation);
+  // case.simd (core/simd_choice.hpp) is checked first for every method, also
+  // for one whose loops have no lanes (FVM alone): a width this processor
+  // does not run is an InputError whatever the case.
+  registry.add("none", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
+    return make_coupled_simulation(config, domain, out);
+  });
   // A fluid alone, or coupled to the DEM when the case has solids: one coupled
   // simulation for every method.
   registry.add("sph", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
     return case_has_solids(config) ? make_coupled_simulation(config, domain, out)
                                         : make_sph_simulation(config, domain, out);
   });
   registry.add("fvm", [](const Config& config, const Domain& domain, io::OutputDir& out) {
+    lane_widths_from_config(config);
     return case_has_solids(config) ? make_coupled_simulation(config, domain, out)
                                         : make_fvm_simulation(config, domain, out);
   });
