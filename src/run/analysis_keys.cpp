@@ -30,11 +30,21 @@ void declare_coupled_analysis_keys(Schema& s) {
   s.real("coupling.analysis.steady_after", 1.0,
          "porous_block_settling: the averaging window starts this long after release, s")
       .non_negative();
-  s.real("coupling.analysis.plane", 0.03, "porous_block_flow: level of the horizontal plane of the mean velocity, m");
-  s.reals("coupling.analysis.levels", {0.01, 0.255},
-          "porous_block_settling: pressure levels 1 (below the block) and 2 (above), m")
-      .size(2);
-  s.real("coupling.analysis.slab", 0.00533, "thickness of the fluid slab averaged at a plane or level, m").positive();
+  // No defaults: the geometry of a measurement belongs to the case file (the
+  // paper's values are written in cases/paper/), and an analysis that needs
+  // one refuses a case without it.
+  s.real("coupling.analysis.plane", 0.0,
+         "porous_block_flow (required there): level of the horizontal plane of the mean velocity, m")
+      .optional();
+  s.reals("coupling.analysis.levels", {},
+          "porous_block_settling (required there): pressure levels 1 (below the block) and 2 (above), m")
+      .size(2)
+      .optional();
+  s.real("coupling.analysis.slab", 0.0,
+         "porous_block_flow and porous_block_settling (required there): thickness of the fluid slab averaged at a "
+         "plane or level, m")
+      .positive()
+      .optional();
 }
 
 }  // namespace laden::run

@@ -45,4 +45,9 @@ double mean_of(const std::vector<double>& values, std::size_t from, std::size_t 
   return sum / static_cast<double>(to - from);
 }
 
+double required_real(const Config& config, const std::string& path, const std::string& analysis) {
+  if (!config.has(path)) config.fail(path, "a value for the " + analysis + " analysis (it has no default)");
+  return config.real(path);
+}
+
 }  // namespace laden::run

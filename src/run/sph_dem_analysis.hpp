@@ -85,5 +85,7 @@ struct SphereLayers {
 };
 SphereLayers sphere_layers(const dem::ParticleStore& solids, int axis);
 double mean_of(const std::vector<double>& values, std::size_t from, std::size_t to);
+// config.real(path), an InputError naming the analysis when the case lacks it.
+double required_real(const Config& config, const std::string& path, const std::string& analysis);
 
 }  // namespace laden::run

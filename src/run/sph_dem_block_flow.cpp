@@ -58,8 +58,8 @@ class BlockFlowAnalysis final : public CoupledAnalysis {
  public:
   BlockFlowAnalysis(const Config& config, const Domain& domain)
       : steady_fraction_(config.real("coupling.analysis.steady_fraction")),
-        plane_(config.real("coupling.analysis.plane")),
-        slab_(config.real("coupling.analysis.slab")) {
+        plane_(required_real(config, "coupling.analysis.plane", "porous_block_flow")),
+        slab_(required_real(config, "coupling.analysis.slab", "porous_block_flow")) {
     const auto blocks = config.tables("solids.blocks");
     if (blocks.size() != 1) config.fail("solids.blocks", "one block of spheres for the porous_block_flow analysis");
     lattice_fraction_ = block_region_fluid_fraction(blocks[0], config.real("solids.diameter"));

@@ -30,12 +30,14 @@ class BlockSettlingAnalysis final : public CoupledAnalysis {
       : domain_(domain),
         steady_after_(config.real("coupling.analysis.steady_after")),
         clearance_(config.real("coupling.analysis.bottom_clearance")),
-        slab_(config.real("coupling.analysis.slab")),
+        slab_(required_real(config, "coupling.analysis.slab", "porous_block_settling")),
         t_damp_(config.real("solids.t_damp")) {
     const auto blocks = config.tables("solids.blocks");
     if (blocks.size() != 1 || !blocks[0].boolean("clump"))
       config.fail("solids.blocks", "one block with clump = true for the porous_block_settling analysis");
     lattice_fraction_ = block_region_fluid_fraction(blocks[0], config.real("solids.diameter"));
+    if (!config.has("coupling.analysis.levels"))
+      config.fail("coupling.analysis.levels", "two levels for the porous_block_settling analysis (it has no default)");
     const auto levels = config.reals("coupling.analysis.levels");
     level1_ = levels[0], level2_ = levels[1];
     if (!(level2_ > level1_)) config.fail("coupling.analysis.levels", "level 2 above level 1");

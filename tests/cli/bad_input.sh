@@ -71,6 +71,15 @@ printf '%s[fluid]\ndensty = 1\n' "$base" > "$work/case.toml"
 rc=$?
 if [ $rc -ne 2 ]; then echo "FAIL check: exit code $rc"; failures=$((failures + 1)); else echo "ok   check rejects bad input"; fi
 
+# An analysis whose geometry the case does not give (no schema default holds
+# the paper's numbers): the paper's block-flow case without its plane.
+grep -v '^plane = ' "$2/cases/paper/porous_block_flow.toml" > "$work/no_plane.toml"
+msg=$("$laden" check "$work/no_plane.toml" 2>&1)
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q "coupling.analysis.plane" <<< "$msg"; then
+  echo "FAIL analysis without its plane: exit code $rc: $msg"; failures=$((failures + 1))
+else echo "ok   analysis without its plane names coupling.analysis.plane"; fi
+
 # Unknown command-line options are bad input too.
 "$laden" run "$work/case.toml" --bogus > /dev/null 2>&1
 rc=$?
