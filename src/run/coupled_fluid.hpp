@@ -60,7 +60,9 @@ class CoupledFluid {
   // After every step, at time t.
   virtual void observe(const CoupledProbe& probe, double t) = 0;
 
-  // A view of the fluid now for the monitors (fluid_fields.hpp).
+  // A view of the fluid now (fluid_fields.hpp): velocity, fluid fraction,
+  // pressure and its gradient at given positions, plane and box means; what
+  // the monitors read.
   virtual std::unique_ptr<FluidFields> fields() const = 0;
 
   // Slab averages (CoupledProbe), the fluid-only companion's, and volumes.

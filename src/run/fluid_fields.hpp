@@ -6,6 +6,7 @@
 // A quantity with no fluid to average (an empty slab, a probe above a free
 // surface) is NaN.
 #pragma once
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,22 @@ struct FluidBoxValues {
   Vec3 interstitial_velocity;   // superficial / eps
 };
 
+// Box means from the volume-weighted sums of a method: sum V, sum V eps and
+// sum V eps u; NaN for a box with no fluid.
+inline FluidBoxValues box_values_from_sums(double volume, double eps_volume, const Vec3& superficial_volume) {
+  FluidBoxValues v;
+  if (!(volume > 0.0)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    v.fluid_fraction = nan;
+    v.superficial_velocity = v.interstitial_velocity = {nan, nan, nan};
+    return v;
+  }
+  v.fluid_fraction = eps_volume / volume;
+  v.superficial_velocity = superficial_volume / volume;
+  v.interstitial_velocity = v.superficial_velocity / v.fluid_fraction;
+  return v;
+}
+
 class FluidFields {
  public:
   virtual ~FluidFields() = default;
@@ -48,6 +65,23 @@ class FluidFields {
   // without a free surface throws std::logic_error (monitors refuse it as input).
   virtual double extent(int axis, bool max_side) const = 0;
   virtual double kinetic_energy() const = 0;  // J (2D: per unit depth)
+
+  // grad p at x: central differences of the interpolated pressure over one
+  // step of the method along each axis (gradient_steps(): the cell sizes for
+  // FVM, the smoothing length for SPH), so it is the gradient of the pressure
+  // the probes read; near a boundary the held values halve it.
+  Vec3 pressure_gradient(const Vec3& x) const {
+    const Vec3 step = gradient_steps();
+    Vec3 gradient;
+    for (int a = 0; a < 3; ++a) {
+      if (!(step[a] > 0.0)) continue;
+      Vec3 half;
+      half[a] = 0.5 * step[a];
+      gradient[a] = (at(x + half).pressure - at(x - half).pressure) / step[a];
+    }
+    return gradient;
+  }
+  virtual Vec3 gradient_steps() const = 0;
 };
 
 }  // namespace laden::run

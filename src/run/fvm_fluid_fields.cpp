@@ -106,20 +106,16 @@ FluidBoxValues FvmFluidFields::box_mean(const Vec3& lo, const Vec3& hi) const {
       }
     }
   }
-  FluidBoxValues v;
-  if (!(volume > 0.0)) {
-    v.fluid_fraction = not_a_number;
-    v.superficial_velocity = v.interstitial_velocity = {not_a_number, not_a_number, not_a_number};
-    return v;
-  }
-  v.fluid_fraction = eps / volume;
-  v.superficial_velocity = superficial / volume;
-  v.interstitial_velocity = v.superficial_velocity / v.fluid_fraction;
-  return v;
+  return box_values_from_sums(volume, eps, superficial);
 }
 
 double FvmFluidFields::extent(int, bool) const {
   throw std::logic_error("FvmFluidFields::extent: the FVM grid is full of fluid (no free surface)");
+}
+
+Vec3 FvmFluidFields::gradient_steps() const {
+  const fvm::Grid& grid = fluid_.grid();
+  return {grid.h(0), grid.h(1), grid.h(2)};
 }
 
 }  // namespace laden::run

@@ -26,6 +26,8 @@ class FvmFluidFields final : public FluidFields {
   FluidBoxValues box_mean(const Vec3& lo, const Vec3& hi) const override;
   double extent(int axis, bool max_side) const override;
   double kinetic_energy() const override { return fluid_.kinetic_energy(); }
+  // The cell sizes.
+  Vec3 gradient_steps() const override;
 
  private:
   const fvm::FvmSolver& fluid_;

@@ -182,9 +182,9 @@ class RunLoop {
     writer.value(series_.next);
     writer.value(frames_.next);
     writer.value(checkpoints_.next);
-    sim_.save(writer);
-    writer.tag("monitors");
+    writer.tag("monitors");  // before the state: the simulations end theirs in different ways
     monitors_.save(writer);
+    sim_.save(writer);
     writer.commit();
     checkpoint_time_ = sim_.time();
     checkpoint_step_ = sim_.step_count();
@@ -207,9 +207,9 @@ class RunLoop {
     series_.next = reader.value<std::uint64_t>();
     frames_.next = reader.value<std::uint64_t>();
     checkpoints_.next = reader.value<std::uint64_t>();
-    sim_.load(reader);
     reader.tag("monitors");
     monitors_.load(reader);
+    sim_.load(reader);
     reader.tag("end");
     out_.log(fmt::format("restarted from {} at t = {:.9g} s, step {}", file.string(), sim_.time(),
                          sim_.step_count()));

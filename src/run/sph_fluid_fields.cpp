@@ -61,16 +61,7 @@ FluidBoxValues SphFluidFields::box_mean(const Vec3& lo, const Vec3& hi) const {
     eps += V * particles_.fluid_fraction[a];
     superficial += (V * particles_.fluid_fraction[a]) * particles_.velocity[a];
   }
-  FluidBoxValues v;
-  if (!(volume > 0.0)) {
-    v.fluid_fraction = not_a_number;
-    v.superficial_velocity = v.interstitial_velocity = {not_a_number, not_a_number, not_a_number};
-    return v;
-  }
-  v.fluid_fraction = eps / volume;
-  v.superficial_velocity = superficial / volume;
-  v.interstitial_velocity = v.superficial_velocity / v.fluid_fraction;
-  return v;
+  return box_values_from_sums(volume, eps, superficial);
 }
 
 double SphFluidFields::extent(int axis, bool max_side) const {
@@ -85,6 +76,11 @@ double SphFluidFields::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t a = 0; a < particles_.owned(); ++a) e += particles_.mass[a] * norm2(particles_.velocity[a]);
   return 0.5 * e;
+}
+
+Vec3 SphFluidFields::gradient_steps() const {
+  const double h = 0.5 * sph::kernel_support(kernel_);
+  return {h, domain_.dimension >= 2 ? h : 0.0, domain_.dimension >= 3 ? h : 0.0};
 }
 
 }  // namespace laden::run

@@ -31,6 +31,9 @@ class SphFluidFields final : public FluidFields {
   FluidBoxValues box_mean(const Vec3& lo, const Vec3& hi) const override;
   double extent(int axis, bool max_side) const override;
   double kinetic_energy() const override;
+  // The smoothing length (half the support of the cubic spline and Wendland C2)
+  // along each axis of the domain's dimension.
+  Vec3 gradient_steps() const override;
 
  private:
   const sph::FluidParticles& particles_;

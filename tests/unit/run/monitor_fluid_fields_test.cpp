@@ -58,6 +58,19 @@ TEST(MonitorFluidFields, FvmProbeOnHydrostaticStateIsExact) {
   EXPECT_NEAR(fields.at({0.5, 0.5, 0.05}).pressure, hydrostatic(0.125), 1e-9 * rho * g);
 }
 
+// grad p at points, as the coupled fluid offers it: -rho g along z, exactly
+// for the piecewise-linear interpolant inside the cell-centre range.
+TEST(MonitorFluidFields, FvmPressureGradientOfHydrostaticState) {
+  const auto solver = hydrostatic_fvm();
+  const FvmFluidFields fields(solver);
+  for (const Vec3& x : {Vec3{0.3, 0.6, 0.77}, Vec3{0.5, 0.5, 1.5}}) {
+    const Vec3 gradient = fields.pressure_gradient(x);
+    EXPECT_NEAR(gradient.z, -rho * g, 1e-9 * rho * g);
+    EXPECT_NEAR(gradient.x, 0.0, 1e-9 * rho * g);
+    EXPECT_NEAR(gradient.y, 0.0, 1e-9 * rho * g);
+  }
+}
+
 TEST(MonitorFluidFields, FvmPlaneAverageAndPressureDropOnHydrostaticState) {
   const auto solver = hydrostatic_fvm();
   const FvmFluidFields fields(solver);
@@ -140,6 +153,16 @@ TEST(MonitorFluidFields, SphProbeOfLinearPressureWithinInterpolationError) {
   sparse.domain.hi = {1, 1, 2};
   const SphFluidFields above(sparse.particles, sparse.domain, sparse.kernel);
   EXPECT_TRUE(std::isnan(above.at({0.5, 0.5, 1.8}).pressure));
+}
+
+// dp/dz = 1000 Pa/m of the linear field, from the kernel interpolation, to 1 %.
+TEST(MonitorFluidFields, SphPressureGradientOfLinearField) {
+  const Lattice lattice(1.0, Vec3{}, linear_pressure);
+  const SphFluidFields fields(lattice.particles, lattice.domain, lattice.kernel);
+  const Vec3 gradient = fields.pressure_gradient({0.503, 0.487, 0.512});
+  EXPECT_NEAR(gradient.z, 1000.0, 10.0);
+  EXPECT_NEAR(gradient.x, 0.0, 10.0);
+  EXPECT_NEAR(gradient.y, 0.0, 10.0);
 }
 
 TEST(MonitorFluidFields, SphSlabMeansAndPressureDropOnLattice) {

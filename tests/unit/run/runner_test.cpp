@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "case_keys.hpp"
+#include "program.hpp"
 #include "errors.hpp"
 #include "runner.hpp"
 
@@ -52,10 +53,11 @@ class Oscillator : public Simulation {
   std::uint64_t steps_ = 0;
 };
 
+// The program's schema: the run loop reads the container and the [[monitors]] too.
 Config case_config(double end_time, const std::vector<std::string>& overrides = {}) {
-  Schema schema;
-  declare_case_keys(schema);
-  return Config::parse("[case]\nend_time = " + std::to_string(end_time) + "\ncheckpoint_interval = 0.25\n",
+  const Schema schema = full_schema();
+  return Config::parse("[case]\nend_time = " + std::to_string(end_time) +
+                           "\ncheckpoint_interval = 0.25\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [1.0, 1.0, 1.0]\n",
                        "case.toml", overrides, schema);
 }
 

@@ -145,15 +145,14 @@ TEST(SphPaperCases, RestartIsBitExact) {
   ASSERT_EQ(b.exit_code, 0) << b.output;
   const CaseRun c = run_case("poiseuille", "restart_rest", whole, "--restart " + (b.out / "checkpoint.bin").string());
   ASSERT_EQ(c.exit_code, 0) << c.output;
-  // The fluid's part of the final checkpoints (time, step, particles, rates,
-  // neighbour list, analysis) must agree byte for byte; the runner's frame
-  // counters before it legitimately differ.
+  // The fluid's state at the end (time, step, particles, rates, neighbour
+  // list, analysis) must agree byte for byte: the state digest is over those
+  // bytes alone (the checkpoint's runner counters and checksum legitimately differ).
+  ASSERT_TRUE(a.summary.contains("state_digest"));
+  EXPECT_EQ(a.summary["state_digest"], c.summary["state_digest"]);
   const std::string whole_state = bytes(a.out / "checkpoint.bin"), restarted = bytes(c.out / "checkpoint.bin");
-  const auto tag_a = whole_state.find("sph-fluid"), tag_c = restarted.find("sph-fluid");
-  ASSERT_NE(tag_a, std::string::npos);
-  ASSERT_NE(tag_c, std::string::npos);
-  // 32 bytes before the tag: time, step count and last dt, then the tag's length.
-  EXPECT_TRUE(whole_state.substr(tag_a - 32) == restarted.substr(tag_c - 32));
+  ASSERT_NE(whole_state.find("sph-fluid"), std::string::npos);
+  ASSERT_NE(restarted.find("sph-fluid"), std::string::npos);
   EXPECT_EQ(a.summary["results"]["profiles"], c.summary["results"]["profiles"]);
 }
 
