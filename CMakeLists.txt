@@ -12,6 +12,11 @@ option(LADEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LADEN_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
+# The lane packs are always inlined: GCC's note that the ABI for passing
+# 32-byte vectors changed in GCC 4.6 (-Wpsabi) does not apply to them.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-psabi)
+endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(LADEN_NATIVE)
   add_compile_options(-march=native)
