@@ -23,10 +23,10 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
  public:
   CoupledSimulation(const Config& config, const Domain& domain)
       : domain_(domain),
-        method_(config.string("fluid.method")),
         end_time_(config.real("case.end_time")),
         reference_drag_(config.string("coupling.drag")) {
-    if (method_ == "none") {
+    const std::string& method = config.string("fluid.method");
+    if (method == "none") {
       dem_ = dem::make_solver(config, domain);
       return;
     }
@@ -41,7 +41,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
 
     analysis_ = make_coupled_analysis(config, domain);
     const auto& solids = dem_->particles();
-    if (method_ == "sph")
+    if (method == "sph")
       fluid_ = make_sph_coupled_fluid(config, domain, solids,
                                       {analysis_ && analysis_->wants_fluid_only_reference()});
     else
@@ -212,7 +212,6 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   Domain domain_;
-  std::string method_;
   double end_time_;
   ReferenceDrag reference_drag_;
   coupling::CouplingSettings settings_;

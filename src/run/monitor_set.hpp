@@ -30,7 +30,7 @@
 #include "domain.hpp"
 #include "fluid_fields.hpp"
 #include "monitor.hpp"
-#include "monitor_schedule.hpp"
+#include "event_schedule.hpp"
 #include "monitor_time_mean.hpp"
 #include "output_dir.hpp"
 #include "particle_store.hpp"
@@ -66,7 +66,7 @@ class MonitorSet {
     std::string name, kind;
     std::unique_ptr<Monitor> monitor;
     std::vector<std::string> columns;
-    MonitorSchedule schedule;
+    EventSchedule schedule;
     double mean_from = 0.0;
     MonitorTimeMean mean;
     std::uint64_t rows = 0;

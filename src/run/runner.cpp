@@ -12,6 +12,7 @@
 #include "case_identity.hpp"
 #include "csv_writer.hpp"
 #include "errors.hpp"
+#include "event_schedule.hpp"
 #include "monitor_set.hpp"
 #include "simd_choice.hpp"
 #include "vtk_writer.hpp"
@@ -21,16 +22,6 @@ namespace laden::run {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Event times are multiples of an interval; counters, not sums, keep them exact.
-struct Schedule {
-  double interval = 0.0;
-  std::uint64_t next = 0;  // index of the next event
-  bool due(double t) const { return interval > 0.0 && t >= next * interval - 1e-9 * interval; }
-  void advance_past(double t) {
-    while (due(t)) ++next;
-  }
-};
 
 std::string clock_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
@@ -307,7 +298,7 @@ class RunLoop {
   io::OutputDir& out_;
   const RunOptions& options_;
   MonitorSet monitors_;
-  Schedule series_, frames_, checkpoints_;
+  EventSchedule series_, frames_, checkpoints_;
   double progress_interval_ = 2.0;
   int frame_ = 0;
   std::string digest_;

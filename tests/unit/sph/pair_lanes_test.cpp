@@ -49,7 +49,8 @@ FluidParticles jittered_fluid(unsigned seed) {
   return p;
 }
 
-FluidParticles rates_with(int lanes, const std::string& kernel_name) {
+// The jittered column with every pair term on, in the build of `lanes` lanes.
+WcsphSolver column_solver(int lanes, const std::string& kernel_name) {
   WcsphParameters parameters;
   parameters.rates.eos = {rho0, c, 7.0, 0.0};
   parameters.rates.kinematic_viscosity = 1e-3;
@@ -61,8 +62,12 @@ FluidParticles rates_with(int lanes, const std::string& kernel_name) {
   parameters.spacing = dx;
   parameters.neighbour_skin = 0.2 * 1.5 * dx;
   const Domain domain = column();
-  WcsphSolver solver(parameters, make_kernel(kernel_name, 1.5 * dx, 3), domain, walls_from_domain(domain),
+  return WcsphSolver(parameters, make_kernel(kernel_name, 1.5 * dx, 3), domain, walls_from_domain(domain),
                      jittered_fluid(11));
+}
+
+FluidParticles rates_with(int lanes, const std::string& kernel_name) {
+  WcsphSolver solver = column_solver(lanes, kernel_name);
   solver.initialize();
   return solver.particles();
 }
@@ -97,19 +102,7 @@ namespace {
 
 // The state after `steps` steps of the jittered column in the build of `lanes` lanes.
 FluidParticles run_with(int lanes, int steps) {
-  WcsphParameters parameters;
-  parameters.rates.eos = {rho0, c, 7.0, 0.0};
-  parameters.rates.kinematic_viscosity = 1e-3;
-  parameters.rates.gravity = Vec3{0, 0, -9.81};
-  parameters.rates.density_diffusion = 0.1;
-  parameters.rates.artificial_viscosity = 0.05;
-  parameters.rates.wall_min_distance = 0.25 * dx;
-  parameters.rates.lanes = lanes;
-  parameters.spacing = dx;
-  parameters.neighbour_skin = 0.2 * 1.5 * dx;
-  const Domain domain = column();
-  WcsphSolver solver(parameters, make_kernel("cubic_spline", 1.5 * dx, 3), domain, walls_from_domain(domain),
-                     jittered_fluid(11));
+  WcsphSolver solver = column_solver(lanes, "cubic_spline");
   solver.initialize();
   for (int s = 0; s < steps; ++s) solver.advance(solver.stable_time_step());
   return solver.particles();
