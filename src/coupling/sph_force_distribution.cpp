@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fluid_solid_lanes.hpp"
+#include "sph_plane_fold.hpp"
 #include "sph_kernel_batch.hpp"
 
 namespace laden::coupling {
@@ -61,14 +62,16 @@ void distribute_to_fluid(const sph::Kernel& kernel, int lanes, const Domain& dom
   const sph::PeriodicImages images = periodic_images(domain);
   std::vector<double> volume(fluid.owned());
   for (std::size_t a = 0; a < fluid.owned(); ++a) volume[a] = fluid.mass[a] / fluid.density[a];
+  const DemOnlyPlaneFold fold(domain, sph::kernel_support(kernel));
   std::visit(
       [&](const auto& k) {
-        // W as the sampling evaluates it, bit for bit.
+        // W (folded at DEM-only planes) as the sampling evaluates it, bit for bit.
         const auto weights_of = [&](std::size_t i, KernelBatch& batch) {
           const auto partners = pairs.fluids_of(i);
           batch.reserve(partners.size());
           kernel_weights(lanes, k, solids[i], fluid.position.data(), partners.data(), partners.size(), images,
                          batch.w.data());
+          fold.fold(k, solids[i], fluid.position.data(), partners.data(), partners.size(), batch.w.data());
           for (std::size_t j = 0; j < partners.size(); ++j) batch.w[j] = volume[partners[j]] * batch.w[j];
           return static_cast<const double*>(batch.w.data());
         };

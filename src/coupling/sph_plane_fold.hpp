@@ -1,0 +1,74 @@
+// The SPH coupling kernel folded at DEM-only planes (walls[].fluid = "none",
+// a distributor plate or a screen): the spheres rest on such a plane and the
+// fluid passes it, so without a fold the fluid particles beyond the plate see
+// the bottom spheres through the kernel (their eps drops where there are no
+// spheres) and the spheres of the bottom layer feel a fluid fraction diluted
+// by the clear fluid beyond. As the smoothed FVM mapping does
+// (porosity_smoothed_kernel.hpp), the part of a solid's kernel beyond the
+// plane is mirrored back to the solid's side. For a solid i within the
+// support of a plane, with signed distances d_i and d_a = d_i + n . (r_a - r_i)
+// of the fluid particle a (r_a - r_i the minimum image),
+//   W~_ai = W(|r_a - r_i|) + W(|r_a - r_i'|)   for d_a d_i >= 0,
+//   W~_ai = 0                                  for d_a d_i < 0,
+// with |r_a - r_i'|^2 = |r_a - r_i|^2 + 4 d_a d_i (i' the image of i in the
+// plane). The integral of W~ over the solid's side is that of W over all
+// space, so a sphere's volume stays on its own side, and W~ is symmetric in a
+// and i, so the fluid fraction (eq:fluid-fraction), the sampling at the solid
+// and the distribution of F_int (eq:f_int_S-F) keep one weight. The mirrored
+// distance is never shorter than the direct one, so the fluid-solid pair list
+// (every pair within the support) already holds every pair the fold needs.
+// Planes closer than the support to each other would need more folds; each
+// plane is folded once.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "domain.hpp"
+#include "kernel.hpp"
+
+namespace laden::coupling {
+
+class DemOnlyPlaneFold {
+ public:
+  DemOnlyPlaneFold(const Domain& domain, double support);
+
+  bool empty() const { return planes_.empty(); }
+  // Whether a solid at x lies within the support of a DEM-only plane.
+  bool near(const Vec3& x) const;
+  // W~_ai from W_ai = w for the fluid particle at r_a - r_i = delta (minimum
+  // image) of a solid at x.
+  template <class K>
+  double folded(const K& kernel, double w, const Vec3& delta, const Vec3& x) const {
+    for (const Plane& p : planes_) {
+      const double d_i = distance(p, x);
+      if (!(std::abs(d_i) < support_)) continue;
+      const double d_a = d_i + dot(p.normal, delta);
+      if (d_a * d_i < 0.0) return 0.0;
+      const double mirrored2 = dot(delta, delta) + 4.0 * d_a * d_i;
+      if (mirrored2 < support_ * support_) w += kernel.value(std::sqrt(mirrored2));
+    }
+    return w;
+  }
+  // w[j] = W_ai of the fluid partners index[j] of a solid at x, rewritten as W~_ai.
+  template <class K>
+  void fold(const K& kernel, const Vec3& x, const Vec3* fluid, const std::uint32_t* index, std::size_t m,
+            double* w) const {
+    if (!near(x)) return;
+    for (std::size_t j = 0; j < m; ++j) w[j] = folded(kernel, w[j], domain_.minimum_image(fluid[index[j]] - x), x);
+  }
+
+ private:
+  struct Plane {
+    Vec3 point, normal;
+    int periodic_axis = -1;  // the normal is this periodic axis: distances are wrapped
+    double length = 0.0;     // of that axis
+  };
+  double distance(const Plane& p, const Vec3& x) const;
+
+  Domain domain_;
+  double support_;
+  std::vector<Plane> planes_;
+};
+
+}  // namespace laden::coupling
