@@ -15,8 +15,7 @@ SphFluidFraction::SphFluidFraction(const sph::Kernel& kernel, const Domain& doma
       correction_(correction),
       min_fraction_(min_fraction),
       lanes_(lanes),
-      gamma_(kernel, domain.dimension),
-      fold_(domain, sph::kernel_support(kernel)) {}
+      gamma_(kernel, domain.dimension) {}
 
 double SphFluidFraction::wall_factor(const Vec3& x) const {
   if (correction_ == WallCorrection::none) return 1.0;
@@ -51,11 +50,6 @@ void SphFluidFraction::compute(std::span<const Vec3> fluid, std::span<const Vec3
               batch.reserve(m);
               kernel_weights(lanes_, k, fluid[a], solids.data(), partners.data(), m, images,
                              batch.w.data());  // 0 beyond the support
-              if (!fold_.empty())  // W~_ai at DEM-only planes (sph_plane_fold.hpp)
-                for (std::size_t j = 0; j < m; ++j) {
-                  const Vec3& x = solids[partners[j]];
-                  batch.w[j] = fold_.folded(k, batch.w[j], domain_.minimum_image(fluid[a] - x), x);
-                }
               for (std::size_t j = 0; j < m; ++j) solid += solid_volume[partners[j]] * batch.w[j];
             }
             if (solid > 0.0) solid /= wall_factor(fluid[a]);  // eq:fluid-fraction-boundary

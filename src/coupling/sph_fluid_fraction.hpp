@@ -4,8 +4,7 @@
 // Gamma_a (sph_wall_kernel_fraction.hpp) is the part of a's support inside
 // the container; coupling.wall_correction picks the nearest wall (the
 // paper), the product over the walls in reach, or none. eps_a is kept above
-// coupling.min_fluid_fraction. At DEM-only planes W_ai is folded (W~_ai,
-// sph_plane_fold.hpp), so a sphere's volume stays on its side of the plate.
+// coupling.min_fluid_fraction.
 #pragma once
 #include <span>
 #include <vector>
@@ -13,7 +12,6 @@
 #include "coupling_settings.hpp"
 #include "domain.hpp"
 #include "kernel.hpp"
-#include "sph_plane_fold.hpp"
 #include "sph_solid_pairs.hpp"
 #include "sph_wall_kernel_fraction.hpp"
 
@@ -38,7 +36,6 @@ class SphFluidFraction {
   double min_fraction_;
   int lanes_;
   WallKernelFraction gamma_;
-  DemOnlyPlaneFold fold_;
 };
 
 }  // namespace laden::coupling

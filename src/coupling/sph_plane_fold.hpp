@@ -1,9 +1,9 @@
 // The SPH coupling kernel folded at DEM-only planes (walls[].fluid = "none",
-// a distributor plate or a screen): the spheres rest on such a plane and the
-// fluid passes it, so without a fold the fluid particles beyond the plate see
-// the bottom spheres through the kernel (their eps drops where there are no
-// spheres) and the spheres of the bottom layer feel a fluid fraction diluted
-// by the clear fluid beyond. As the smoothed FVM mapping does
+// a distributor plate or a screen) for what a solid reads from the fluid and
+// gives back to it: the spheres rest on such a plane and the fluid passes it,
+// so without a fold the bottom spheres sample the clear fluid beyond the
+// plate (their eps and velocity diluted by it) and put part of their
+// reaction into it. As the smoothed FVM mapping does
 // (porosity_smoothed_kernel.hpp), the part of a solid's kernel beyond the
 // plane is mirrored back to the solid's side. For a solid i within the
 // support of a plane, with signed distances d_i and d_a = d_i + n . (r_a - r_i)
@@ -12,13 +12,16 @@
 //   W~_ai = 0                                  for d_a d_i < 0,
 // with |r_a - r_i'|^2 = |r_a - r_i|^2 + 4 d_a d_i (i' the image of i in the
 // plane). The integral of W~ over the solid's side is that of W over all
-// space, so a sphere's volume stays on its own side, and W~ is symmetric in a
-// and i, so the fluid fraction (eq:fluid-fraction), the sampling at the solid
-// and the distribution of F_int (eq:f_int_S-F) keep one weight. The mirrored
-// distance is never shorter than the direct one, so the fluid-solid pair list
-// (every pair within the support) already holds every pair the fold needs.
-// Planes closer than the support to each other would need more folds; each
-// plane is folded once.
+// space. The sampling at the solid and the distribution of F_int
+// (eq:f_int_S-F) share W~, so the momentum exchange balances. The fluid's own
+// fraction eps_a (eq:fluid-fraction) is not folded: a folded eps_a jumps at
+// the plate (from the bed's value to 1), fluid particles cross the plate,
+// and their density rho_bar_a / eps_a jumps with it (the SPH Ergun bed
+// stopped on the density guard 0.05 s in, a particle 0.015 mm below the
+// plate at 589 kg/m^3). The mirrored distance is never shorter than the
+// direct one, so the fluid-solid pair list (every pair within the support)
+// already holds every pair the fold needs. Planes closer than the support to
+// each other would need more folds; each plane is folded once.
 #pragma once
 #include <cmath>
 #include <cstdint>

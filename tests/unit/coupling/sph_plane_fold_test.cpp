@@ -1,7 +1,6 @@
 // The SPH coupling kernel folded at a DEM-only plane (sph_plane_fold.hpp):
-// a sphere resting on a distributor plate keeps its volume on its own side,
-// the fluid beyond the plate is clear, and sampling and force distribution
-// use the same folded weight.
+// a sphere resting on a distributor plate samples the fluid on its own side
+// and gives its reaction to that side only; the fluid's eps stays unfolded.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,38 +70,25 @@ TEST(DemOnlyPlaneFold, MirrorsTheKernelOfASolidNearThePlate) {
   EXPECT_FALSE(fold.near(Vec3{0.01, 0.01, 0.001}));
 }
 
-TEST(DemOnlyPlaneFold, SphereOnThePlateKeepsItsVolumeAndTheFluidBeyondIsClear) {
+TEST(DemOnlyPlaneFold, SphereOnThePlateSamplesAndPushesItsOwnSideOnly) {
   const Domain domain = box_with_plate();
   const auto kernel = sph::make_kernel("cubic_spline", h, 3);
   sph::FluidParticles fluid = fluid_lattice();
-  const double d = 0.002, V = std::numbers::pi / 6.0 * d * d * d;
-  const std::vector<Vec3> solids{{0.0201, 0.0193, plate_z + 0.5 * d}};  // resting on the plate
-  const std::vector<double> volume{V};
+  const std::vector<Vec3> solids{{0.0201, 0.0193, plate_z + 0.001}};  // d = 2 mm, resting on the plate
   FluidSolidPairs pairs(domain, sph::kernel_support(kernel), 0.0005);
   pairs.build(std::span<const Vec3>(fluid.position), solids);
-  std::vector<double> eps;
-  SphFluidFraction(kernel, domain, WallCorrection::nearest, 0.01, lanes_here())
-      .compute(fluid.position, solids, volume, pairs, eps);
-  // sum_a s^3 (1 - eps_a) over the solid's side is the lattice sum of V W~: V to the
-  // lattice's accuracy (s = h/2). Beyond the plate eps = 1 exactly.
-  double above = 0.0, below = 0.0;
-  for (std::size_t a = 0; a < fluid.size(); ++a) {
-    const double solid = (1.0 - eps[a]) * s * s * s;
-    (fluid.position[a].z > plate_z ? above : below) += solid;
-    if (fluid.position[a].z < plate_z) {
-      EXPECT_EQ(eps[a], 1.0) << "fluid particle " << a << " below the plate";
-    }
-  }
-  EXPECT_NEAR(above / V, 1.0, 0.01);
-  EXPECT_EQ(below, 0.0);
+  std::vector<double> eps(fluid.size());
+  for (std::size_t a = 0; a < fluid.size(); ++a) eps[a] = fluid.position[a].z > plate_z ? 0.7 : 1.0;
 
-  // The sampling's Shepard weight counts the fluid on the solid's side only:
-  // the solid reads that side's velocity, none of the other's.
+  // The sampling's Shepard weight sum_a V_a W~_ai is 1 to the lattice's
+  // accuracy (s = h/2) with the fluid on the solid's side only: the solid
+  // reads that side's velocity and fluid fraction, none of the other's.
   std::vector<SolidSample> samples;
   std::vector<double> weights;
   sample_fluid_at_solids(kernel, lanes_here(), domain, fluid, eps, solids, pairs, samples, &weights);
   EXPECT_NEAR(samples[0].weight, 1.0, 0.01);
   EXPECT_NEAR(samples[0].fluid_velocity.z, 1.0, 1e-12);
+  EXPECT_NEAR(samples[0].fluid_fraction, 0.7, 1e-12);
 
   // F_int goes to the solid's side only, summing to -F_int; both distributions agree.
   const std::vector<Vec3> interaction{{0.0, 0.0, 1e-3}};
@@ -120,11 +106,10 @@ TEST(DemOnlyPlaneFold, SphereOnThePlateKeepsItsVolumeAndTheFluidBeyondIsClear) {
   EXPECT_NEAR(total.z, -1e-3, 1e-15);
 }
 
-// The same sphere with the plate seen by no one (a fluid-free box): without the
-// fold a third of its volume would land beyond the plate. The fold is what moves it.
-TEST(DemOnlyPlaneFold, WithoutThePlateTheKernelReachesThrough) {
-  Domain domain = box_with_plate();
-  domain.walls.clear();
+// The fluid's eps is not folded (a jump at the plate would jump the density
+// of the fluid particles crossing it): it reaches through the plate smoothly.
+TEST(DemOnlyPlaneFold, TheFluidFractionIsNotFolded) {
+  const Domain domain = box_with_plate();
   const auto kernel = sph::make_kernel("cubic_spline", h, 3);
   sph::FluidParticles fluid = fluid_lattice();
   const double d = 0.002, V = std::numbers::pi / 6.0 * d * d * d;
