@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "campaign.hpp"
+#include "data_folder.hpp"
 #include "errors.hpp"
 #include "memory_estimate.hpp"
 #include "monitor_set.hpp"
@@ -121,14 +122,16 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check_options.overrides, "override a key: key.path=value (repeatable)");
 
   app::CampaignOptions paper_options;
-  std::string campaign_file = std::string(LADEN_SOURCE_DIR) + "/cases/campaigns/paper.toml";
+  std::string campaign_file;  // default: cases/campaigns/paper.toml of the data folder (data_folder.hpp)
   auto* paper_cmd = cli.add_subcommand("paper", "run every case of the paper and write report/index.html");
   paper_cmd->add_flag("--quick", paper_options.quick, "reduced resolution or duration (minutes, for CI)");
   paper_cmd->add_flag("--force", paper_options.force, "rerun cases even when a matching run exists");
   paper_cmd->add_option("--out", paper_options.report_dir, "report folder (default report)");
   paper_cmd->add_option("--jobs", paper_options.jobs, "cases run at once (default: one per core)");
   paper_cmd->add_option("--only", paper_options.only, "run only the cases whose name contains this");
-  paper_cmd->add_option("--campaign", campaign_file, "campaign file listing the runs");
+  paper_cmd->add_option("--campaign", campaign_file,
+                        "campaign file listing the runs (default: cases/campaigns/paper.toml in the data folder, "
+                        "share/laden next to the program)");
 
   auto* help_cmd = cli.add_subcommand("help", "show commands, or 'help keys' for every case key");
   std::string topic;
@@ -147,6 +150,11 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_case(check_options);
     if (*paper_cmd) {
       paper_options.laden_binary = fs::canonical("/proc/self/exe");
+      if (campaign_file.empty())
+        campaign_file = app::find_data_file(paper_options.laden_binary, LADEN_DATA_FROM_PROGRAM,
+                                            "cases/campaigns/paper.toml", "--campaign");
+      else if (!fs::is_regular_file(campaign_file))
+        throw InputError(fmt::format("--campaign {}: no such campaign file", campaign_file));
       return app::run_campaign(app::load_campaign(campaign_file), paper_options, run::full_schema());
     }
     if (*help_cmd && topic == "keys") {

@@ -29,6 +29,7 @@
 #include <type_traits>
 
 #include "contact_laws.hpp"
+#include "contact_laws_hertz.hpp"
 #include "periodic_box.hpp"
 #include "vec3.hpp"
 
