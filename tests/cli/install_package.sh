@@ -26,8 +26,13 @@ cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
 cmake=$(cache CMAKE_COMMAND)
 libdir=$(cache CMAKE_INSTALL_LIBDIR)
 
+# What `cmake --install "$build" --prefix "$prefix"` runs for src/ (every
+# install rule of laden is there, cmake/laden_install.cmake), without the
+# top-level script's install_manifest.txt in the build tree: this test writes
+# only into its own folder.
 prefix=$work/prefix
-"$cmake" --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || fail "cmake --install failed" "$work/install.log"
+"$cmake" -DCMAKE_INSTALL_PREFIX="$prefix" -P "$build/src/cmake_install.cmake" > "$work/install.log" 2>&1 ||
+  fail "the install failed" "$work/install.log"
 for file in bin/laden include/laden/config.hpp include/laden/runner.hpp include/laden/particle_store.hpp \
             "$libdir/cmake/laden/ladenConfig.cmake" "$libdir/cmake/laden/ladenConfigVersion.cmake" \
             "$libdir/cmake/laden/laden-targets.cmake" share/laden/cases/demo/settling_bed.toml \
