@@ -1,13 +1,15 @@
 """The figures of the paper's results, drawn from the runs the way the paper
 draws them (one function per figure; each returns a matplotlib figure, or None
 when none of its runs exists)."""
-import math
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+from paper_axes import legend_outside, tolerance_band, window  # noqa: E402
+from paper_discussion import TOLERANCES  # noqa: E402
 from paper_runs import is_number  # noqa: E402
 
 DIAMETERS_MM = (2, 4, 8)
@@ -28,7 +30,11 @@ def poiseuille(runs):
         return None
     ax.set_xlabel("y [mm]")
     ax.set_ylabel("u [1e-5 m/s]")
-    ax.legend(title="lines: series solution", fontsize=8)
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.3)  # room for the legend above the profiles
+    error = runs.result("poiseuille", "max_rel_l2_error")
+    ax.legend(title="lines: series solution (Morris et al. 1997)" + (f"; largest relative L2 error {error:.3g}"
+                                                                     if is_number(error) else ""),
+              fontsize=8, title_fontsize=8, ncol=3, loc="upper center")
     return fig
 
 
@@ -42,65 +48,124 @@ def cylinder(runs):
                 continue
             found = True
             ax.plot(p["y"], [u * 1e5 for u in p["u"]], style, color=colour, label=f"{kernel} spline, cut line {cut}")
+            if cut == 1 and kernel == "cubic":
+                inside = [y for y, u in zip(p["y"], p["u"]) if u == 0.0]
+                if inside:
+                    ax.axvspan(min(inside), max(inside), color="0.93", lw=0, label="cut line 1 inside the cylinder")
     if not found:
         return None
     ax.set_xlabel("y [m]")
     ax.set_ylabel("u [1e-5 m/s]")
-    ax.legend(fontsize=8, title="FEM reference of the paper: not available")
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.3)  # room for the legend above the profiles
+    means = []
+    for kernel in ("cubic", "quintic"):
+        v, ref = (runs.result(f"cylinder_{kernel}", k) for k in ("mean_velocity", "reference_mean_velocity"))
+        if is_number(v) and is_number(ref) and ref:
+            means.append(f"{kernel} {100 * (v / ref - 1):+.1f}%")
+    ax.legend(fontsize=7, ncol=2, loc="upper center", title_fontsize=8,
+              title="FEM reference of the paper: not available" + (
+                  f"\nmean velocity against Sangani and Acrivos: {', '.join(means)}" if means else ""))
     return fig
 
 
 def single_particle(runs):
-    """|v| against height, the five curves of the paper, FVM cell faces as horizontal lines."""
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.8))
+    """|v| against height, the five curves of the paper, FVM cell faces as horizontal lines; below, the same
+    curves near the terminal velocity, with the tolerance band the discussion judges them by."""
+    fig, axes = plt.subplots(2, 3, figsize=(13, 8.4), gridspec_kw=dict(height_ratios=(1.0, 1.0)))
     found = False
-    for d, ax in zip(DIAMETERS_MM, axes):
+    tolerance = TOLERANCES["velocity"][0]
+    for d, ax, zoom in zip(DIAMETERS_MM, axes[0], axes[1]):
         for method, colour in (("sph", "C0"), ("fvm", "C3")):
             for mode, style in (("oneway", "-"), ("twoway", "--")):
                 s = runs.table(f"single_d{d}_{mode}_{method}", "series.csv")
                 if s is None:
                     continue
                 found = True
-                ax.plot([abs(v) for v in s["v_z"]], s["z"], style, color=colour, lw=1.1,
-                        label=f"DEM-{method.upper()} {mode.replace('way', '-way')}")
+                for a in (ax, zoom):
+                    a.plot([abs(v) for v in s["v_z"]], s["z"], style, color=colour, lw=1.1,
+                           label=f"DEM-{method.upper()} {mode.replace('way', '-way')}")
         analytic = runs.result(f"single_d{d}_oneway_sph", "analytic_terminal_velocity")
-        if is_number(analytic):
-            ax.axvline(abs(analytic), color="k", ls=":", label="analytic (SPH eps)")
+        own = runs.result(f"single_d{d}_oneway_fvm", "analytic_terminal_velocity")
+        for a in (ax, zoom):
+            if is_number(analytic):
+                a.axvline(abs(analytic), color="k", ls=":", label="analytic (SPH eps)")
+            if is_number(own):
+                a.axvline(abs(own), color="C3", ls=":", lw=0.8, label="analytic (FVM eps)")
+        for value, colour, label in ((analytic, "k", "SPH"), (own, "C3", "FVM")):
+            tolerance_band(zoom, abs(value) if is_number(value) else value, tolerance, colour=colour, vertical=True,
+                           label=f"analytic ({label} eps) +-{100 * tolerance:g}%")
+        references = [abs(v) for v in (analytic, own) if is_number(v)]
+        if references:
+            zoom.set_xlim(min(references) * 0.94, max(references) * 1.05)
+            zoom.set_ylim(0.0, ax.get_ylim()[1])
+        zoom.xaxis.set_major_locator(MaxNLocator(5))
         faces = runs.table(f"single_d{d}_oneway_fvm", "profiles/cell_faces.csv")
         for z in (faces or {}).get("z_face", []):
-            ax.axhline(z, color="0.75", lw=0.6)
+            for a in (ax, zoom):
+                a.axhline(z, color="0.75", lw=0.6)
         ax.set_title(f"d = {d} mm")
-        ax.set_xlabel("settling velocity |v| [m/s]")
+        zoom.set_title(f"d = {d} mm, near the terminal velocity", fontsize=10)
+        for a in (ax, zoom):
+            a.set_xlabel("settling velocity |v| [m/s]")
     if not found:
         return None
-    axes[0].set_ylabel("height z [m] (grey: FVM cell faces)")
-    axes[0].legend(fontsize=7)
+    for a in axes[:, 0]:
+        a.set_ylabel("height z [m] (grey: FVM cell faces)")
+    axes[0, 0].legend(fontsize=7, loc="lower left")
+    axes[1, 0].legend(fontsize=7, loc="lower left")
     return fig
 
 
 def block_flow(runs):
-    fig, ax = plt.subplots(figsize=(6, 4))
+    """Velocity at the plane x'O'y' against time; right, the steady window (where the steady velocity is
+    averaged) scaled to the analytic velocities, with the tolerance band of the discussion."""
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(12, 4.2), gridspec_kw=dict(width_ratios=(1.0, 1.0)))
     found = False
+    tolerance = TOLERANCES["velocity"][0]
+    levels = []
     for method, colour in (("sph", "C0"), ("fvm", "C3")):
         name = f"block_flow_{method}"
         s = runs.table(name, "series.csv")
         if s is None:
             continue
         found = True
-        ax.plot(s["t"], [abs(u) for u in s["u_plane"]], color=colour, label=f"DEM-{method.upper()}")
+        speed = [abs(u) for u in s["u_plane"]]
+        ax.plot(s["t"], speed, color=colour, label=f"DEM-{method.upper()}")
+        start = runs.result(name, "window_start")
+        if is_number(start):
+            t, v = window(s["t"], speed, start, s["t"][-1])
+            zoom.plot(t, v, color=colour, label=f"DEM-{method.upper()} ({name}), steady window")
+            ax.axvspan(start, s["t"][-1], color=colour, alpha=0.08, lw=0)
+            levels += v
         measured = runs.result(name, "analytic_velocity_measured")
         if is_number(measured):
             ax.axhline(abs(measured), color=colour, ls="--", lw=0.8, label=f"analytic, DEM-{method.upper()} eps")
+            if is_number(start):
+                span, m = (start, s["t"][-1]), abs(measured)
+                zoom.plot(span, (m, m), color=colour, ls="--", lw=0.8,
+                          label=f"analytic, DEM-{method.upper()} eps, +-{100 * tolerance:g}%")
+                zoom.fill_between(span, m * (1 - tolerance), m * (1 + tolerance), color=colour, alpha=0.12, lw=0)
+            levels.append(abs(measured) * (1 + tolerance))
+            levels.append(abs(measured) * (1 - tolerance))
     uniform = runs.result("block_flow_sph", "analytic_velocity_uniform")
     if not is_number(uniform):
         uniform = runs.result("block_flow_fvm", "analytic_velocity_uniform")
     if is_number(uniform):
-        ax.axhline(abs(uniform), color="k", ls=":", label="analytic, eps = 0.779")
+        for a in (ax, zoom):
+            a.axhline(abs(uniform), color="k", ls=":", label="analytic, eps = 0.779")
+        levels.append(abs(uniform))
     if not found:
         return None
-    ax.set_xlabel("t [s]")
+    if levels:
+        lo, hi = min(levels), max(levels)
+        zoom.set_ylim(lo - 0.15 * (hi - lo), hi + 0.15 * (hi - lo))
+    ax.set_title("the whole run (shaded: steady windows)", fontsize=10)
+    zoom.set_title("steady windows", fontsize=10)
+    for a in (ax, zoom):
+        a.set_xlabel("t [s]")
     ax.set_ylabel("velocity at the plane x'O'y' [m/s]")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
+    legend_outside(zoom)
     return fig
 
 
@@ -112,13 +177,14 @@ def layer_fractions(runs):
         if not eps:
             continue
         found = True
-        ax.plot(range(1, len(eps) + 1), eps, marker + "-", label=f"DEM-{method.upper()}")
+        ax.plot(range(1, len(eps) + 1), eps, marker + "-", label=f"DEM-{method.upper()} (block_flow_{method})")
     if not found:
         return None
     ax.axhline(0.779, color="k", ls=":", label="lattice, 0.779")
+    ax.set_xticks(range(1, 11))
     ax.set_xlabel("layer of solid particles (from the bottom)")
     ax.set_ylabel("fluid fraction")
-    ax.legend()
+    ax.legend(loc="upper center")
     return fig
 
 
@@ -134,6 +200,17 @@ def block_extent(runs, name):
 
 
 SPH_SETTLING = ("block_settling_sph_delta", "block_settling_sph")  # the case default (delta-SPH) first, else the paper's model
+RUN_LABELS = {
+    "block_settling_sph": "DEM-SPH, the paper's model (artificial viscosity 0.05)",
+    "block_settling_sph_delta": "DEM-SPH with delta-SPH (the case default)",
+    "block_settling_fvm": "DEM-FVM, transfer-grid porosity",
+    "block_settling_fvm_smoothed": "DEM-FVM, smoothed porosity",
+}
+
+
+def run_label(name):
+    """What a settling run is, and its folder name."""
+    return f"{RUN_LABELS.get(name, name)}\nrun {name}"
 
 
 def first_run(runs, names):
@@ -167,9 +244,12 @@ def densities(runs):
     if extent:
         for zb in extent:
             ax.axhline(zb, color="0.6", lw=0.7)
+    lattice = runs.result(name, "lattice_fluid_fraction")
+    if is_number(lattice):
+        ax.axvline(1000.0 * lattice, color="k", ls=":", lw=0.8, label=f"1000 kg/m^3 x lattice eps {lattice:.3f}")
     ax.set_xlabel("density [kg/m^3]")
     ax.set_ylabel(f"z [m] (t = {frame['time']:g} s; grey: block)")
-    ax.legend(fontsize=8, title=name.replace("block_settling_", "run: "))
+    ax.legend(fontsize=8, title=run_label(name), title_fontsize=8, loc="upper left")
     return fig
 
 
@@ -186,96 +266,12 @@ def pressure_init(runs):
     if extent:
         for zb in extent:
             ax.axhline(zb, color="0.6", lw=0.7)
+    rise, expected = (runs.result(name, k) for k in ("bottom_pressure_increase_init", "bottom_pressure_increase_expected"))
+    if is_number(rise) and is_number(expected):
+        ax.annotate(f"lowest slab: the block raises p by {rise:.1f} Pa\n(raised-level value {expected:.1f} Pa)",
+                    xy=(p["p_block"][0], p["z"][0]), xytext=(0.04, 0.06), textcoords="axes fraction", ha="left",
+                    fontsize=8, arrowprops=dict(arrowstyle="->", color="0.4"))
     ax.set_xlabel("p [Pa]")
     ax.set_ylabel("z [m] (grey: block)")
-    ax.legend(title=name.replace("block_settling_", "run: "))
-    return fig
-
-
-def block_settling(runs, variants=(("block_settling_sph", "DEM-SPH, paper's model", "C0"), ("block_settling_sph_delta",
-                                   "DEM-SPH, delta-SPH", "C2"), ("block_settling_fvm", "DEM-FVM", "C3"))):
-    fig, ax = plt.subplots(figsize=(6, 4))
-    found = False
-    for name, label, colour in variants:
-        s = runs.table(name, "series.csv")
-        if s is None:
-            continue
-        found = True
-        release = runs.parameter(name, "coupling.release_time")
-        t0 = release if is_number(release) else 0.0
-        pairs = [(t - t0, abs(v)) for t, v in zip(s["t"], s["v_block"]) if t >= t0]
-        ax.plot([a for a, _ in pairs], [b for _, b in pairs], color=colour, lw=1.0, label=label)
-    source = first_run(runs, [v[0] for v in variants])
-    a = runs.table(source, "profiles/settling_analytic.csv") if source else None
-    if a:
-        ax.plot(a["t"], a["v_uniform"], "k:", label="analytic, eps = 0.779")
-        if any(math.isfinite(v) for v in a["v_measured"]):
-            label = next(v[1] for v in variants if v[0] == source)
-            ax.plot(a["t"], a["v_measured"], "k--", label=f"analytic, {label} layer eps")
-    if not found:
-        return None
-    ax.set_xlabel("time after release [s]")
-    ax.set_ylabel("settling velocity |v| [m/s]")
-    ax.legend(fontsize=8)
-    return fig
-
-
-def layer_fraction_time(runs, name="block_settling_fvm"):
-    p = runs.table(name, "profiles/layer_eps_vs_time.csv")
-    if p is None:
-        return None
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for key, values in p.items():
-        if key != "t":
-            ax.plot(p["t"], values, lw=0.9, label=key.replace("_", " "))
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("fluid fraction of the layer")
-    ax.legend(fontsize=6, ncol=2)
-    return fig
-
-
-def pressure_levels(runs, names=("block_settling_sph", "block_settling_sph_delta", "block_settling_fvm")):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    found = False
-    for name, colour in zip(names, ("C0", "C3", "C2")):
-        s = runs.table(name, "series.csv")
-        if s is None:
-            continue
-        found = True
-        label = name.replace("block_settling_", "").replace("_", " ").upper()
-        ax.plot(s["t"], s["p_level1"], color=colour, lw=0.6, alpha=0.6, label=f"level 1, {label}")
-        ax.plot(s["t"], s["p_level2"], color=colour, lw=0.6, ls=":", label=f"level 2, {label}")
-        ax.plot(s["t"], [a - b for a, b in zip(s["p_level1"], s["p_level2"])], color=colour, lw=1.1,
-                label=f"diff. {label}")
-    source = first_run(runs, names)
-    analytic = runs.result(source, "pressure_difference_analytic") if source else None
-    if is_number(analytic):
-        ax.axhline(analytic, color="k", ls="--", label="analytic difference")
-    if not found:
-        return None
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("p [Pa]")
-    ax.legend(fontsize=6, ncol=2)
-    return fig
-
-
-def side_by_side(runs, make, variants, titles):
-    """One panel per variant, drawn by `make(runs, variant)` into its own figure, pasted side by side."""
-    panels = [make(runs, v) for v in variants]
-    if all(p is None for p in panels):
-        return None
-    fig, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 4.2), sharey=True)
-    for ax, panel, title in zip(axes, panels, titles):
-        ax.set_title(title)
-        if panel is None:
-            ax.text(0.5, 0.5, "not run", ha="center", va="center", transform=ax.transAxes)
-            continue
-        source = panel.axes[0]
-        for line in source.get_lines():
-            ax.plot(line.get_xdata(), line.get_ydata(), ls=line.get_linestyle(), color=line.get_color(),
-                    lw=line.get_linewidth(), label=line.get_label())
-        ax.set_xlabel(source.get_xlabel())
-        ax.set_ylabel(source.get_ylabel())
-        ax.legend(fontsize=6, ncol=2)
-        plt.close(panel)
+    ax.legend(title=run_label(name), fontsize=8, title_fontsize=8, loc="upper right")
     return fig

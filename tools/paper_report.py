@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Report of the paper's cases: REPORT/index.html (self-contained, PNG figures
-embedded) and REPORT/summary.csv, from the runs `laden paper` made in
-REPORT/runs/<name>/. Every number comes from those runs; a missing run or key
+embedded), REPORT/figures/NN_title.png (the same figures) and
+REPORT/summary.csv, from the runs `laden paper` made in REPORT/runs/<name>/. Every number comes from those runs; a missing run or key
 is shown as "not run" or "n/a", never filled in. The paper's numbers appear
 only in the table's "paper" column.
 
@@ -12,6 +12,7 @@ import csv
 import html
 import io
 import pathlib
+import re
 import sys
 
 import matplotlib
@@ -21,18 +22,26 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import paper_discussion  # noqa: E402
 import paper_figures as figs  # noqa: E402
+import paper_figures_settling as settling  # noqa: E402
 from paper_runs import Runs, timings  # noqa: E402
 from paper_table import difference, fmt, reference, rows  # noqa: E402
 
 COLUMNS = ("paper", "sph", "fvm", "analytic")
 
 
+def slug(title):
+    """A file name from a figure title: lower case, runs of other characters as one underscore."""
+    return re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:60].rstrip("_")
+
+
 def figure_png(fig):
+    """The figure as PNG bytes; figures with a layout engine of their own (constrained) keep it."""
     buffer = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buffer, format="png", dpi=100)
+    if fig.get_layout_engine() is None:
+        fig.tight_layout()
+    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")  # legends right of the axes included
     plt.close(fig)
-    return base64.b64encode(buffer.getvalue()).decode()
+    return buffer.getvalue()
 
 
 def figures():
@@ -49,21 +58,18 @@ def figures():
         ("Superficial and physical density after initialisation (DEM-SPH)", "fig:pb_densities", figs.densities),
         ("Pressure after initialisation, with and without the block (DEM-SPH)", "fig:pb_press_vs_z",
          figs.pressure_init),
-        ("Settling velocity of the porous block", "fig:pb_velocity", figs.block_settling),
-        ("Layer fluid fraction during settling (DEM-FVM)", "fig:pb_ffraction_variation", figs.layer_fraction_time),
-        ("Pressures at levels 1 and 2 and their difference", "fig:pb_press_vs_time", figs.pressure_levels),
+        ("Settling velocity of the porous block", "fig:pb_velocity", settling.block_settling),
+        ("Layer fluid fraction during settling (DEM-FVM)", "fig:pb_ffraction_variation", settling.layer_fraction_time),
+        ("Pressures at levels 1 and 2 and their difference", "fig:pb_press_vs_time", settling.pressure_levels),
         ("Beyond the paper: FVM settling velocity, transfer grid and smoothed porosity", "fix 1",
-         lambda runs: figs.side_by_side(
-             runs, lambda rr, name: figs.block_settling(rr, ((name, "DEM-FVM", "C3"),)),
-             ("block_settling_fvm", "block_settling_fvm_smoothed"), ("transfer grid", "smoothed"))),
+         settling.fvm_settling_fixes),
         ("Beyond the paper: FVM layer fluid fraction, transfer grid and smoothed porosity", "fix 1",
-         lambda runs: figs.side_by_side(runs, figs.layer_fraction_time,
-                                        ("block_settling_fvm", "block_settling_fvm_smoothed"),
-                                        ("transfer grid", "smoothed"))),
+         lambda runs: settling.side_by_side(runs, lambda rr, name: settling.layer_fraction_time(rr, name, legend=False),
+                                            ("block_settling_fvm", "block_settling_fvm_smoothed"),
+                                            ("transfer grid (run block_settling_fvm)",
+                                             "smoothed (run block_settling_fvm_smoothed)"))),
         ("Beyond the paper: SPH pressure difference without and with delta-SPH", "fix 2",
-         lambda runs: figs.side_by_side(runs, lambda rr, name: figs.pressure_levels(rr, (name,)),
-                                        ("block_settling_sph", "block_settling_sph_delta"),
-                                        ("the paper's model (artificial viscosity 0.05)", "with delta-SPH (the case default)"))),
+         settling.sph_pressure_difference_fix),
     ]
 
 
@@ -116,19 +122,26 @@ def main():
         parts.append("<tr>" + "".join(f"<td>{html.escape(v)}</td>" for v in
                                       (r["quantity"], *(fmt(r[c]) for c in COLUMNS), difference(r))) + "</tr>")
     parts.append("</table>")
-    for title, label, make in figures():
+    folder = report / "figures"
+    folder.mkdir(exist_ok=True)
+    for number, (title, label, make) in enumerate(figures(), 1):
         parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}</small></p>")
         try:
             fig = make(runs)
         except (KeyError, IndexError, ValueError) as e:  # a run of an older layout: say so, draw the rest
             fig = None
             parts.append(f"<p>could not be drawn: {html.escape(repr(e))}</p>")
-        parts.append("<p>not run</p>" if fig is None else f'<img src="data:image/png;base64,{figure_png(fig)}"/>')
+        if fig is None:
+            parts.append("<p>not run</p>")
+            continue
+        png = figure_png(fig)
+        (folder / f"{number:02d}_{slug(title)}.png").write_bytes(png)
+        parts.append(f'<img src="data:image/png;base64,{base64.b64encode(png).decode()}"/>')
     parts.append(paper_discussion.html_section(table, quick))
     parts.append(timing_table(report))
     (report / "index.html").write_text("<!doctype html><meta charset=utf-8><title>laden paper report</title>\n"
                                        + "\n".join(parts) + "\n")
-    print(f"wrote {report / 'index.html'} and {report / 'summary.csv'}")
+    print(f"wrote {report / 'index.html'}, {report / 'summary.csv'} and {folder}/")
     return 0
 
 
