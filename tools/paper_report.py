@@ -114,8 +114,9 @@ def main():
     parts = [f"<h1>laden: the paper's cases{' (quick tier)' if quick else ''}</h1>",
              "<p>Markauskas et al., \"Comparative study on mesh-based and mesh-less coupled CFD-DEM methods to model "
              "particle-laden flow\". Every number and curve below comes from the runs in <code>runs/</code> made by "
-             "<code>laden paper</code>; the paper's own numbers appear only in the column \"paper\". \"not run\": "
-             "the run is missing or did not complete; \"n/a\": the method or run has no such number.</p>",
+             "<code>laden paper</code>; the paper's own numbers appear only in the column \"paper\" and in the "
+             "discussion, which compares with them. \"not run\": the run is missing or did not complete; \"n/a\": the "
+             "method or run has no such number.</p>",
              "<table border=1 cellpadding=4><tr><th>quantity</th><th>paper</th><th>laden SPH</th>"
              "<th>laden FVM</th><th>analytic</th><th>difference</th></tr>"]
     for r in table:
