@@ -17,7 +17,8 @@ TOLERANCES = {
     "cylinder": (0.05, "the cylinder lattice's mean velocity against Sangani and Acrivos' value",
                  "10 particles across the 2 cm gap, plane ghost walls on a curved wall"),
     "velocity": (0.02, "terminal, settling and porous-block flow velocities against the analytic velocity at the "
-                 "run's own fluid fraction", "the paper reports its SPH settling velocity about 2% from the analytic one"),
+                 "run's own fluid fraction",
+                 "the paper reports its SPH settling velocity about 2% from the analytic one"),
     "paper_velocity": (0.03, "the porous-block flow velocity against the paper's number for the same method",
                        "half the 6.4% by which the paper's two methods differ"),
     "pressure_difference": (0.05, "the mean pressure difference between levels 1 and 2 against rho_f g dz + W / A",
@@ -169,8 +170,8 @@ def fixes_paragraphs(r):
                    f"is {num(100 * osc_s, 2)}% of its mean (transfer grid, {run('block_settling_fvm')}: "
                    f"{num(100 * osc, 2) if is_number(osc) else 'n/a'}%), which "
                    f"{target(osc_s, OSCILLATION_TARGET, 'below', tolerance_text(OSCILLATION_TARGET))}, and its "
-                   "settling velocity "
-                   f"{verdict(relative_difference(r['settling_velocity_smoothed'], 'fvm'), tol('fix'), 'the analytic one')}.")
+                   "settling velocity " + verdict(relative_difference(r['settling_velocity_smoothed'], 'fvm'), tol('fix'),
+                                                  'the analytic one') + ".")
     else:
         out.append("Smoothed FVM porosity: not run (the program does not declare the option yet, or the run's "
                    "summary has no <code>velocity_oscillation</code>).")

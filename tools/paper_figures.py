@@ -266,7 +266,8 @@ def pressure_init(runs):
     if extent:
         for zb in extent:
             ax.axhline(zb, color="0.6", lw=0.7)
-    rise, expected = (runs.result(name, k) for k in ("bottom_pressure_increase_init", "bottom_pressure_increase_expected"))
+    rise, expected = (runs.result(name, k)
+                      for k in ("bottom_pressure_increase_init", "bottom_pressure_increase_expected"))
     if is_number(rise) and is_number(expected):
         ax.annotate(f"lowest slab: the block raises p by {rise:.1f} Pa\n(raised-level value {expected:.1f} Pa)",
                     xy=(p["p_block"][0], p["z"][0]), xytext=(0.04, 0.06), textcoords="axes fraction", ha="left",

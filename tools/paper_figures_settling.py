@@ -91,7 +91,8 @@ def block_settling(runs, names=ALL_SETTLING, title_whole="from release"):
             levels += [measured * (1 - 1.5 * tolerance), measured * (1 + 1.5 * tolerance)]
         mean = runs.result(name, "settling_velocity")
         if is_number(mean) and w:
-            zoom.plot(span, (mean, mean), color=colour, ls="-.", lw=1.2, label=f"its mean over the window, {mean:.4g} m/s")
+            zoom.plot(span, (mean, mean), color=colour, ls="-.", lw=1.2,
+                      label=f"its mean over the window, {mean:.4g} m/s")
     if not found:
         return None
     limits = robust_limits([levels], 0.0, 1.0, 0.05)
@@ -167,7 +168,8 @@ def level_panel(ax, runs, names, tolerance):
             ax.plot(w, (analytic, analytic), color="k", ls="--", lw=0.9,
                     label=f"analytic difference, {analytic:.0f} Pa" if first else None)
             ax.fill_between(w, analytic * (1 - tolerance), analytic * (1 + tolerance), color=colour, alpha=0.15,
-                            lw=0, label=f"analytic +-{100 * tolerance:g}% (the discussion's tolerance)" if first else None)
+                            lw=0, label=(f"analytic +-{100 * tolerance:g}% (the discussion's tolerance)"
+                                         if first else None))
             scale.append([analytic * (1 - 2 * tolerance), analytic * (1 + 2 * tolerance)])
     limits = robust_limits(scale)
     if limits:
