@@ -2,8 +2,9 @@
 """Report of the paper's cases: REPORT/index.html (self-contained, PNG figures
 embedded), REPORT/figures/NN_title.png (the same figures) and
 REPORT/summary.csv, from the runs `laden paper` made in REPORT/runs/<name>/.
-Every number comes from those runs; a missing run or key is shown as "not run" or "n/a", never filled in. The paper's numbers appear
-only in the table's "paper" column.
+Every number comes from those runs; a missing run or key is shown as "not
+run" or "n/a", never filled in. The paper's numbers appear only in the
+table's "paper" column and in the discussion.
 
 Usage: paper_report.py REPORT_DIR [--quick]
 """
