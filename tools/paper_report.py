@@ -126,6 +126,8 @@ def main():
     parts.append("</table>")
     folder = report / "figures"
     folder.mkdir(exist_ok=True)
+    for stale in folder.glob("[0-9][0-9]_*.png"):  # a figure no longer drawn must not stay from an earlier report
+        stale.unlink()
     for number, (title, label, make) in enumerate(figures(), 1):
         parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}</small></p>")
         try:
