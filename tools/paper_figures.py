@@ -249,7 +249,7 @@ def densities(runs):
         ax.axvline(1000.0 * lattice, color="k", ls=":", lw=0.8, label=f"1000 kg/m^3 x lattice eps {lattice:.3f}")
     ax.set_xlabel("density [kg/m^3]")
     ax.set_ylabel(f"z [m] (t = {frame['time']:g} s; grey: block)")
-    ax.legend(fontsize=8, title=run_label(name), title_fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, title=run_label(name), title_fontsize=8, loc="lower center")
     return fig
 
 
