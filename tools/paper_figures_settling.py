@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import FuncFormatter, NullLocator  # noqa: E402
 
 from paper_axes import legend_outside, note_clipped, robust_limits, tolerance_band, window  # noqa: E402
 from paper_discussion import TOLERANCES  # noqa: E402
@@ -193,14 +194,17 @@ def pressure_levels(runs, names=ALL_SETTLING):
             ax.text(0.5, 0.5, "not run", ha="center", va="center", transform=ax.transAxes)
         ax.set_title(f"{method}: levels 1 and 2 and their difference in the steady window (where the mean is "
                      "taken)", fontsize=10)
-    whole = axes[2]
+    whole, extremes, analytic = axes[2], [], None
     for name in names:
         s = runs.table(name, "series.csv")
         if s is None:
             continue
         colour = COLOURS.get(name, "C7")
-        whole.plot(s["t"], [a - b for a, b in zip(s["p_level1"], s["p_level2"])], color=colour, lw=0.7,
-                   label=f"difference, {VARIANT.get(name, name)}")
+        diff = [a - b for a, b in zip(s["p_level1"], s["p_level2"])]
+        whole.plot(s["t"], diff, color=colour, lw=0.7, label=f"difference, {VARIANT.get(name, name)}")
+        extremes += [abs(v) for v in diff if math.isfinite(v)]
+        if is_number(runs.result(name, "pressure_difference_analytic")):
+            analytic = abs(runs.result(name, "pressure_difference_analytic"))
         w = steady_window(runs, name)
         if w:
             whole.axvspan(*w, color=colour, alpha=0.08, lw=0)
@@ -210,6 +214,17 @@ def pressure_levels(runs, names=ALL_SETTLING):
     for ax, members in zip(axes, (groups[0][1], groups[1][1], names)):
         ax.set_xlabel("t [s]")
         ax.set_ylabel("p [Pa]")
+    if analytic and extremes and max(extremes) > 10 * analytic:
+        # the start-up transient is decades above the steady difference: linear up to twice the analytic value,
+        # logarithmic beyond, so both read
+        whole.set_yscale("symlog", linthresh=2 * analytic, linscale=4)
+        decades = [10.0 ** k for k in range(int(math.log10(2 * analytic)) + 1, int(math.log10(max(extremes))) + 2)]
+        ticks = sorted({0.0, round(analytic), -round(analytic), *decades, *(-d for d in decades)})
+        whole.set_yticks(ticks)
+        whole.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
+        whole.yaxis.set_minor_locator(NullLocator())
+        whole.set_ylabel(f"p [Pa] (linear within +-{2 * analytic:.0f} Pa,\nlogarithmic beyond)")
+    for ax, members in zip(axes, (groups[0][1], groups[1][1], names)):
         legend_outside(ax, title=runs_title([n for n in members if runs.has(n)]), title_fontsize=7)
     return fig
 
