@@ -93,7 +93,8 @@ def paragraphs(table, quick):
               f"{verdict(relative_difference(one, 'fvm'), tol('velocity'), 'its own analytic velocity')}")
         if all(is_number(x) for x in (one["sph"], two["sph"], one["fvm"], two["fvm"])):
             ds, df = two["sph"] / one["sph"] - 1, two["fvm"] / one["fvm"] - 1
-            s += f"; two-way against one-way: SPH {pct(ds)}, FVM {pct(df)}"
+            s += (f"; two-way ({run(f'single_d{d}_twoway_sph')}, {run(f'single_d{d}_twoway_fvm')}) against one-way: "
+                  f"SPH {pct(ds)}, FVM {pct(df)}")
             if d == 8:
                 s += (" (the paper: SPH slower, FVM faster; " +
                       ("the same signs here" if ds < 0 < df else "not reproduced here") + ")")
