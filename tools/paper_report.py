@@ -26,6 +26,7 @@ import paper_figures as figs  # noqa: E402
 import paper_figures_settling as settling  # noqa: E402
 from paper_runs import Runs, timings  # noqa: E402
 from paper_table import difference, fmt, reference, rows  # noqa: E402
+from paper_verdict import tolerance_text  # noqa: E402
 
 COLUMNS = ("paper", "sph", "fvm", "analytic")
 
@@ -72,6 +73,29 @@ def figures():
         ("Beyond the paper: SPH pressure difference without and with delta-SPH", "fix 2",
          settling.sph_pressure_difference_fix),
     ]
+
+
+# What each zoomed figure shows; {velocity} and {pressure}: the discussion's tolerances.
+CAPTIONS = {
+    "Single particle sedimentation velocity, d = 2, 4, 8 mm":
+        "Top: the whole fall. Bottom: the same curves near the terminal velocity, with the analytic velocity at each "
+        "method's eps and the {velocity} band the discussion judges the terminal velocity by.",
+    "Flow through a porous block: velocity":
+        "Right: the steady windows, where the steady velocity is averaged, with the analytic velocity at each "
+        "method's layer eps and its {velocity} band.",
+    "Settling velocity of the porous block":
+        "Right: each run in its steady window (the averaging window of its summary), with its mean, the analytic "
+        "velocity at its layer eps and the {velocity} band.",
+    "Pressures at levels 1 and 2 and their difference":
+        "Top two panels: each method's steady window, where the table's mean is taken, scaled to the analytic "
+        "difference and its {pressure} band (the FVM as its mean since the window start over the clipped raw trace). "
+        "Bottom: the whole run, with the start-up transient of the SPH fluid at t = 0 and the FVM spikes.",
+    "Beyond the paper: FVM settling velocity, transfer grid and smoothed porosity":
+        "Right: the steady windows, with each run's mean, its analytic velocity and the {velocity} band.",
+    "Beyond the paper: SPH pressure difference without and with delta-SPH":
+        "Both runs in their steady windows on one scale; the inset shows the delta-SPH run at its own scale, with "
+        "the {fix} band its mean is judged by.",
+}
 
 
 def write_csv(path, table):
@@ -129,7 +153,10 @@ def main():
     for stale in folder.glob("[0-9][0-9]_*.png"):  # a figure no longer drawn must not stay from an earlier report
         stale.unlink()
     for number, (title, label, make) in enumerate(figures(), 1):
-        parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}</small></p>")
+        tolerance = {k: tolerance_text(paper_discussion.tol(n))
+                     for k, n in (("velocity", "velocity"), ("pressure", "pressure_difference"), ("fix", "fix"))}
+        caption = f" {html.escape(CAPTIONS[title].format(**tolerance))}" if title in CAPTIONS else ""
+        parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}.{caption}</small></p>")
         try:
             fig = make(runs)
         except (KeyError, IndexError, ValueError) as e:  # a run of an older layout: say so, draw the rest
