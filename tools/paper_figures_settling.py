@@ -175,6 +175,9 @@ def level_panel(ax, runs, names, tolerance):
     limits = robust_limits(scale)
     if limits:
         ax.set_ylim(*limits)
+        beyond = any(not limits[0] <= x <= limits[1] for v in scale for x in v if math.isfinite(x))
+        if beyond and not clipped:
+            note_clipped(ax, "a few samples beyond the 1-99% range clipped (the whole run: below)")
     if clipped:
         note_clipped(ax, "faint: the raw FVM trace, clipped (its spikes: the whole run, below)")
     return drawn_any
