@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Report of the paper's cases: REPORT/index.html (self-contained, PNG figures
-embedded) and REPORT/summary.csv, from the runs `laden paper` made in
-REPORT/runs/<name>/. Every number comes from those runs; a missing run or key
-is shown as "not run" or "n/a", never filled in. The paper's numbers appear
-only in the table's "paper" column.
+embedded), REPORT/figures/NN_title.png (the same figures) and
+REPORT/summary.csv, from the runs `laden paper` made in REPORT/runs/<name>/.
+Every number comes from those runs; a missing run or key is shown as "not
+run" or "n/a", never filled in. The paper's numbers appear only in the
+table's "paper" column and in the discussion.
 
 Usage: paper_report.py REPORT_DIR [--quick]
 """
@@ -12,6 +13,7 @@ import csv
 import html
 import io
 import pathlib
+import re
 import sys
 
 import matplotlib
@@ -21,18 +23,27 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import paper_discussion  # noqa: E402
 import paper_figures as figs  # noqa: E402
+import paper_figures_settling as settling  # noqa: E402
 from paper_runs import Runs, timings  # noqa: E402
 from paper_table import difference, fmt, reference, rows  # noqa: E402
+from paper_verdict import tolerance_text  # noqa: E402
 
 COLUMNS = ("paper", "sph", "fvm", "analytic")
 
 
+def slug(title):
+    """A file name from a figure title: lower case, runs of other characters as one underscore."""
+    return re.sub(r"[^a-z0-9]+", "_", title.lower()).strip("_")[:60].rstrip("_")
+
+
 def figure_png(fig):
+    """The figure as PNG bytes; figures with a layout engine of their own (constrained) keep it."""
     buffer = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buffer, format="png", dpi=100)
+    if fig.get_layout_engine() is None:
+        fig.tight_layout()
+    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")  # legends right of the axes included
     plt.close(fig)
-    return base64.b64encode(buffer.getvalue()).decode()
+    return buffer.getvalue()
 
 
 def figures():
@@ -49,22 +60,42 @@ def figures():
         ("Superficial and physical density after initialisation (DEM-SPH)", "fig:pb_densities", figs.densities),
         ("Pressure after initialisation, with and without the block (DEM-SPH)", "fig:pb_press_vs_z",
          figs.pressure_init),
-        ("Settling velocity of the porous block", "fig:pb_velocity", figs.block_settling),
-        ("Layer fluid fraction during settling (DEM-FVM)", "fig:pb_ffraction_variation", figs.layer_fraction_time),
-        ("Pressures at levels 1 and 2 and their difference", "fig:pb_press_vs_time", figs.pressure_levels),
+        ("Settling velocity of the porous block", "fig:pb_velocity", settling.block_settling),
+        ("Layer fluid fraction during settling (DEM-FVM)", "fig:pb_ffraction_variation", settling.layer_fraction_time),
+        ("Pressures at levels 1 and 2 and their difference", "fig:pb_press_vs_time", settling.pressure_levels),
         ("Beyond the paper: FVM settling velocity, transfer grid and smoothed porosity", "fix 1",
-         lambda runs: figs.side_by_side(
-             runs, lambda rr, name: figs.block_settling(rr, ((name, "DEM-FVM", "C3"),)),
-             ("block_settling_fvm", "block_settling_fvm_smoothed"), ("transfer grid", "smoothed"))),
+         settling.fvm_settling_fixes),
         ("Beyond the paper: FVM layer fluid fraction, transfer grid and smoothed porosity", "fix 1",
-         lambda runs: figs.side_by_side(runs, figs.layer_fraction_time,
-                                        ("block_settling_fvm", "block_settling_fvm_smoothed"),
-                                        ("transfer grid", "smoothed"))),
+         lambda runs: settling.side_by_side(runs, lambda rr, name: settling.layer_fraction_time(rr, name, legend=False),
+                                            ("block_settling_fvm", "block_settling_fvm_smoothed"),
+                                            ("transfer grid (run block_settling_fvm)",
+                                             "smoothed (run block_settling_fvm_smoothed)"))),
         ("Beyond the paper: SPH pressure difference without and with delta-SPH", "fix 2",
-         lambda runs: figs.side_by_side(runs, lambda rr, name: figs.pressure_levels(rr, (name,)),
-                                        ("block_settling_sph", "block_settling_sph_delta"),
-                                        ("the paper's model (artificial viscosity 0.05)", "with delta-SPH (the case default)"))),
+         settling.sph_pressure_difference_fix),
     ]
+
+
+# What each zoomed figure shows; {velocity} and {pressure}: the discussion's tolerances.
+CAPTIONS = {
+    "Single particle sedimentation velocity, d = 2, 4, 8 mm":
+        "Top: the whole fall. Bottom: the same curves near the terminal velocity, with the analytic velocity at each "
+        "method's eps and the {velocity} band the discussion judges the terminal velocity by.",
+    "Flow through a porous block: velocity":
+        "Right: the steady windows, where the steady velocity is averaged, with the analytic velocity at each "
+        "method's layer eps and its {velocity} band.",
+    "Settling velocity of the porous block":
+        "Right: each run in its steady window (the averaging window of its summary), with its mean, the analytic "
+        "velocity at its layer eps and the {velocity} band.",
+    "Pressures at levels 1 and 2 and their difference":
+        "Top two panels: each method's steady window, where the table's mean is taken, scaled to the analytic "
+        "difference and its {pressure} band (the FVM as its mean since the window start over the clipped raw trace). "
+        "Bottom: the whole run, with the start-up transient of the SPH fluid at t = 0 and the FVM spikes.",
+    "Beyond the paper: FVM settling velocity, transfer grid and smoothed porosity":
+        "Right: the steady windows, with each run's mean, its analytic velocity and the {velocity} band.",
+    "Beyond the paper: SPH pressure difference without and with delta-SPH":
+        "Both runs in their steady windows on one scale; the inset shows the delta-SPH run at its own scale, with "
+        "the {fix} band its mean is judged by.",
+}
 
 
 def write_csv(path, table):
@@ -108,27 +139,40 @@ def main():
     parts = [f"<h1>laden: the paper's cases{' (quick tier)' if quick else ''}</h1>",
              "<p>Markauskas et al., \"Comparative study on mesh-based and mesh-less coupled CFD-DEM methods to model "
              "particle-laden flow\". Every number and curve below comes from the runs in <code>runs/</code> made by "
-             "<code>laden paper</code>; the paper's own numbers appear only in the column \"paper\". \"not run\": "
-             "the run is missing or did not complete; \"n/a\": the method or run has no such number.</p>",
+             "<code>laden paper</code>; the paper's own numbers appear only in the column \"paper\" and in the "
+             "discussion, which compares with them. \"not run\": the run is missing or did not complete; \"n/a\": the "
+             "method or run has no such number.</p>",
              "<table border=1 cellpadding=4><tr><th>quantity</th><th>paper</th><th>laden SPH</th>"
              "<th>laden FVM</th><th>analytic</th><th>difference</th></tr>"]
     for r in table:
         parts.append("<tr>" + "".join(f"<td>{html.escape(v)}</td>" for v in
                                       (r["quantity"], *(fmt(r[c]) for c in COLUMNS), difference(r))) + "</tr>")
     parts.append("</table>")
-    for title, label, make in figures():
-        parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}</small></p>")
+    folder = report / "figures"
+    folder.mkdir(exist_ok=True)
+    for stale in folder.glob("[0-9][0-9]_*.png"):  # a figure no longer drawn must not stay from an earlier report
+        stale.unlink()
+    for number, (title, label, make) in enumerate(figures(), 1):
+        tolerance = {k: tolerance_text(paper_discussion.tol(n))
+                     for k, n in (("velocity", "velocity"), ("pressure", "pressure_difference"), ("fix", "fix"))}
+        caption = f" {html.escape(CAPTIONS[title].format(**tolerance))}" if title in CAPTIONS else ""
+        parts.append(f"<h2>{html.escape(title)}</h2><p><small>paper: {html.escape(label)}.{caption}</small></p>")
         try:
             fig = make(runs)
         except (KeyError, IndexError, ValueError) as e:  # a run of an older layout: say so, draw the rest
             fig = None
             parts.append(f"<p>could not be drawn: {html.escape(repr(e))}</p>")
-        parts.append("<p>not run</p>" if fig is None else f'<img src="data:image/png;base64,{figure_png(fig)}"/>')
+        if fig is None:
+            parts.append("<p>not run</p>")
+            continue
+        png = figure_png(fig)
+        (folder / f"{number:02d}_{slug(title)}.png").write_bytes(png)
+        parts.append(f'<img src="data:image/png;base64,{base64.b64encode(png).decode()}"/>')
     parts.append(paper_discussion.html_section(table, quick))
     parts.append(timing_table(report))
     (report / "index.html").write_text("<!doctype html><meta charset=utf-8><title>laden paper report</title>\n"
                                        + "\n".join(parts) + "\n")
-    print(f"wrote {report / 'index.html'} and {report / 'summary.csv'}")
+    print(f"wrote {report / 'index.html'}, {report / 'summary.csv'} and {folder}/")
     return 0
 
 
