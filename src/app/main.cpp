@@ -1,6 +1,4 @@
 // The laden command line: run, check, help, --version.
-#include <omp.h>
-
 #include <filesystem>
 #include <iostream>
 
@@ -8,12 +6,9 @@
 #include <fmt/format.h>
 
 #include "campaign.hpp"
+#include "case_commands.hpp"
 #include "errors.hpp"
-#include "memory_estimate.hpp"
-#include "monitor_set.hpp"
 #include "program.hpp"
-#include "runner.hpp"
-#include "simd_choice.hpp"
 
 namespace fs = std::filesystem;
 using namespace laden;
@@ -25,67 +20,22 @@ struct CaseOptions {
   std::vector<std::string> overrides;
 };
 
-std::string case_name(const Config& config, const std::string& file) {
-  const auto& name = config.string("case.name");
-  return name.empty() ? fs::path(file).stem().string() : name;
-}
-
 int check_case(const CaseOptions& options) {
-  const Schema schema = run::full_schema();
-  const Config config = Config::load(options.file, options.overrides, schema);
-  const Domain domain = domain_from_config(config);
-  const run::MemoryEstimate memory = run::estimate_memory(config, domain);
-  std::cout << memory.text() << '\n';
-  run::refuse_when_too_big(memory, config);
-  const auto registry = run::full_registry();
-  io::OutputDir nowhere(fs::temp_directory_path() / "laden-check-unused");  // never written
-  auto simulation = registry.make(config.string("fluid.method"), config, domain, nowhere);
-  run::MonitorSet monitors(config, domain, nowhere, config.string("fluid.method"));  // writes nothing
-  std::cout << fmt::format("{}: valid ({} method, end time {} s)\n", options.file, config.string("fluid.method"),
-                           simulation->end_time());
+  const run::CaseCheck check =
+      run::check_case({options.file, options.overrides}, [](const std::string& line) { std::cout << line << '\n'; });
+  std::cout << fmt::format("{}: valid ({} method, end time {} s)\n", options.file, check.method, check.end_time);
   return exit_code::ok;
 }
 
 int run_case(const CaseOptions& options, const std::string& out_option, int threads,
              const std::string& restart) {
-  const Schema schema = run::full_schema();
-  const Config config = Config::load(options.file, options.overrides, schema);
-  const Domain domain = domain_from_config(config);
-  const std::string name = case_name(config, options.file);
-  const fs::path out_path = out_option.empty() ? fs::path("out") / name : fs::path(out_option);
-  if (!restart.empty() && !fs::exists(restart))
-    throw InputError(fmt::format("--restart {}: no such checkpoint file", restart));
-  if (!restart.empty() && fs::exists(out_path) && fs::equivalent(fs::path(restart).parent_path(), out_path))
-    throw InputError(fmt::format("--restart {}: the checkpoint lies in the output folder {}; expected a new --out "
-                                 "folder for the continued run",
-                                 restart, out_path.string()));
-  if (threads > 0) omp_set_num_threads(threads);
-  const run::MemoryEstimate memory = run::estimate_memory(config, domain);
-  run::refuse_when_too_big(memory, config);  // before anything is allocated
-
-  const auto registry = run::full_registry();
-  io::OutputDir out(out_path);  // created on first write, after validation
-  auto simulation = registry.make(config.string("fluid.method"), config, domain, out);
-  run::MonitorSet{config, domain, out, config.string("fluid.method")};  // bad [[monitors]]: exit 2, nothing written
-
-  run::RunOptions run_options;
-  run_options.case_name = name;
-  run_options.version = LADEN_VERSION;
-  run_options.threads = omp_get_max_threads();
-  if (!restart.empty()) {
-    run_options.restart = fs::path(restart);
-    // A checkpoint that is truncated, corrupted, of another format or of
-    // another case is bad input: said before anything is written.
-    run::open_restart_checkpoint(restart, config, name);
-  }
-  std::ofstream(out.file("case.resolved.toml")) << config.resolved_toml();
-  const LaneWidths lanes = lane_widths_from_config(config);
-  out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), case.simd = {} ({} SPH lanes, {} DEM lanes), "
-                      "output in {}",
-                      LADEN_VERSION, name, options.file, run_options.threads, config.string("case.simd"), lanes.sph,
-                      lanes.dem, out_path.string()));
-  out.log(memory.text());
-  return run::run_to_end(*simulation, config, out, run_options);
+  run::RunRequest request;
+  request.input = {options.file, options.overrides};
+  request.out = out_option;
+  request.threads = threads;
+  request.restart = restart;
+  request.version = LADEN_VERSION;
+  return run::run_case(request).exit_code;
 }
 
 void print_keys() {
