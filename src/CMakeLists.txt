@@ -11,6 +11,9 @@ function(laden_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(sources)
     add_library(laden_${name} STATIC ${sources})
+    # Position-independent: the libraries link into the Python module
+    # (python/, a shared object) as well as into the program.
+    set_target_properties(laden_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   else()
     add_library(laden_${name} INTERFACE)
   endif()
