@@ -32,9 +32,13 @@ foreach(source ${package_sources})
   configure_file(${source} ${package_dir}/${name} COPYONLY)
 endforeach()
 
-include(GNUInstallDirs)
-install(TARGETS _laden LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/laden)
-install(FILES ${package_sources} DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/laden)
+# Installed as Debian lays out Python packages: <prefix>/lib/python3/dist-packages
+# is on the system interpreter's path for the prefix /usr (for another
+# prefix, put that folder on PYTHONPATH).
+set(LADEN_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Folder, relative to the install prefix, that receives the Python package laden")
+install(TARGETS _laden LIBRARY DESTINATION ${LADEN_PYTHON_INSTALL_DIR}/laden)
+install(FILES ${package_sources} DESTINATION ${LADEN_PYTHON_INSTALL_DIR}/laden)
 
 # python/tests/test_*.py, one ctest each (label python), run by pytest with the
 # package of this build, the laden program (to compare with) and the source

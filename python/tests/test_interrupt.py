@@ -45,8 +45,8 @@ def test_gil_is_released_during_a_run(tmp_path):
         outcome["seconds"] = time.monotonic() - start
 
     worker = threading.Thread(target=work)
+    ticks, last, longest = 0, time.monotonic(), 0.0  # from before start(), which may wait for the GIL too
     worker.start()
-    ticks, last, longest = 0, time.monotonic(), 0.0
     while worker.is_alive():
         time.sleep(0.01)  # needs the GIL back to wake up
         now = time.monotonic()
@@ -79,8 +79,11 @@ def test_sigint_raises_interrupted_and_leaves_a_checkpoint(tmp_path):
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline and (not series.exists() or len(series.read_text().splitlines()) < 3):
         time.sleep(0.05)
-    child.send_signal(signal.SIGINT)
-    stdout, stderr = child.communicate(timeout=60)
+    try:
+        child.send_signal(signal.SIGINT)
+        stdout, stderr = child.communicate(timeout=60)
+    finally:
+        child.kill()  # (gone already, unless the signal did not stop it)
     assert child.returncode == 0, stderr
     # (The run's own log line, "interrupted by SIGINT; checkpoint ...", comes first.)
     line = next((line for line in stdout.splitlines() if line.startswith("interrupted 130")), stdout)
