@@ -2,6 +2,7 @@
 // sph.analysis.* are with the other analyses in analysis_keys.cpp.
 #include "case_keys.hpp"
 #include "kernel.hpp"
+#include "wall_model.hpp"
 
 namespace laden::run {
 
@@ -31,6 +32,13 @@ void declare_sph_keys(Schema& schema) {
   schema.real("sph.dt.force", 0.25, "force coefficient: dt <= C sqrt(h / max|a|)").positive();
   schema.real("sph.dt.max", 0.0, "upper bound of the time step, s; 0: none").non_negative();
   schema.real("sph.neighbour_skin", 0.2, "Verlet skin of the pair list, in units of h").positive();
+  schema.string("sph.wall.model", "ghost",
+                "wall treatment: ghost (the paper's private ghosts per fluid particle) or adami (fixed wall "
+                "particles behind the walls, pressure extrapolated from the fluid; Adami, Hu & Adams 2012)")
+      .one_of(sph::wall_model_names());
+  schema.boolean("sph.wall.pressure_floor", true,
+                 "adami: the wall particles' extrapolated pressure is kept >= 0, so a wall never pulls the fluid "
+                 "(free-surface flow); false: eq. 27 of Adami et al. as it stands");
   schema.real("sph.wall.min_distance", 0.25,
               "floor of the wall distance d_a in the ghost velocity factor 1 + d_k/d_a, in units of dx")
       .positive();

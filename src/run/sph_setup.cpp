@@ -75,6 +75,7 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   p.rates.density_diffusion = config.real("sph.density_diffusion");
   p.rates.artificial_viscosity = config.real("sph.artificial_viscosity");
   p.rates.tangential_pressure_gradient = config.boolean("sph.wall.tangential_pressure_gradient");
+  p.rates.wall_pressure_floor = config.boolean("sph.wall.pressure_floor");
   p.rates.wall_min_distance = config.real("sph.wall.min_distance") * c.spacing;
   p.rates.lanes = lane_widths_from_config(config).sph;
   p.spacing = c.spacing;
@@ -85,6 +86,7 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   if (config.real("sph.dt.max") > 0.0) p.time_step.maximum = config.real("sph.dt.max");
   p.limits.max_density_deviation = config.real("sph.guard.max_density_deviation");
   p.limits.max_speed_ratio = config.real("sph.guard.max_speed_ratio");
+  p.wall_model = config.string("sph.wall.model") == "adami" ? sph::WallModel::adami : sph::WallModel::ghost;
 
   c.walls = walls_of(config, domain);
 

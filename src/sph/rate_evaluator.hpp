@@ -28,6 +28,7 @@ struct RateParameters {
   double delta_ratio = 0.1;  // delta / h, eq:momentum-SPH
   Vec3 gravity;
   double wall_min_distance = 0.0;  // floor of d_a in the ghost velocity factor, m
+  bool wall_pressure_floor = true;  // "adami": wall particles never in tension, p_w >= 0 (wall_pressure_extrapolation.hpp)
   double density_diffusion = 0.0;  // delta of delta-SPH (pair_terms.hpp); 0: off
   double artificial_viscosity = 0.0;  // alpha of Monaghan's artificial viscosity (pair_terms.hpp); 0: off
   bool tangential_pressure_gradient = true;  // ghost pressure follows the fluid's gradient along the wall

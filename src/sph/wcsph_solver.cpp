@@ -17,19 +17,34 @@ WcsphSolver::WcsphSolver(WcsphParameters parameters, const Kernel& kernel, const
       list_(domain, kernel_support(kernel), parameters.neighbour_skin),
       evaluator_(kernel, domain, parameters.rates) {
   if (!(parameters.spacing > 0.0)) throw std::invalid_argument("WcsphSolver: spacing must be positive");
+  if (parameters.wall_model == WallModel::adami) {
+    const double support = kernel_support(kernel);
+    const double plane_z = particles_.size() > 0 ? particles_.position[0].z : domain.lo.z;
+    adami_ = std::make_unique<AdamiWalls>(kernel, domain, walls_,
+                                          build_wall_particles(domain, walls_, parameters.spacing, support, plane_z),
+                                          list_.reach(), parameters.rates);
+  }
 }
 
-void WcsphSolver::evaluate() { evaluator_.evaluate(particles_, list_, walls_, lattice_); }
+void WcsphSolver::evaluate() {
+  evaluator_.evaluate(particles_, list_, ghost_walls(), lattice_);
+  if (adami_) adami_->add_rates(particles_);
+}
+
+void WcsphSolver::build_lists(std::span<const Vec3> positions) {
+  list_.build(positions, ghost_walls());
+  if (adami_) adami_->build(positions);
+}
 
 void WcsphSolver::initialize() {
-  list_.build(particles_.position, walls_);
+  build_lists(particles_.position);
   ++builds_;
   evaluate();
 }
 
 void WcsphSolver::restore(FluidParticles particles, const std::vector<Vec3>& reference_positions) {
   particles_ = std::move(particles);
-  list_.build(reference_positions, walls_);
+  build_lists(reference_positions);
   // Pressures are derived; recompute them from the restored densities.
   const auto& eos = parameters_.rates.eos;
   for (std::size_t a = 0; a < particles_.size(); ++a)
@@ -69,7 +84,7 @@ void WcsphSolver::advance(double dt) {
     p.density[a] = half_density_[a] + half * p.density_rate[a];
   }
   if (list_.needs_rebuild(p.position)) {
-    list_.build(p.position, walls_);
+    build_lists(p.position);
     ++builds_;
   }
   evaluate();

@@ -10,8 +10,10 @@
 // particles (with their last rates) and the neighbour list's reference
 // positions.
 #pragma once
+#include <memory>
 #include <vector>
 
+#include "adami_walls.hpp"
 #include "domain.hpp"
 #include "fluid_pair_list.hpp"
 #include "fluid_particles.hpp"
@@ -20,6 +22,7 @@
 #include "rate_evaluator.hpp"
 #include "stability_guard.hpp"
 #include "time_step.hpp"
+#include "wall_model.hpp"
 #include "wall_surface.hpp"
 
 namespace laden::sph {
@@ -30,6 +33,7 @@ struct WcsphParameters {
   double neighbour_skin = 0.0;     // m
   TimeStepRule time_step;
   StabilityLimits limits;
+  WallModel wall_model = WallModel::ghost;  // sph.wall.model (wall_model.hpp)
 };
 
 class WcsphSolver {
@@ -57,9 +61,14 @@ class WcsphSolver {
   const Domain& domain() const { return domain_; }
   const WcsphParameters& parameters() const { return parameters_; }
   std::uint64_t neighbour_builds() const { return builds_; }
+  // The fixed wall particles of the "adami" model; null with "ghost".
+  const AdamiWalls* wall_particles() const { return adami_.get(); }
 
  private:
   void evaluate();
+  void build_lists(std::span<const Vec3> positions);
+  // The walls the pair list and the ghosts see: none with "adami".
+  const std::vector<WallSurface>& ghost_walls() const { return adami_ ? no_walls_ : walls_; }
 
   WcsphParameters parameters_;
   Kernel kernel_;
@@ -72,6 +81,8 @@ class WcsphSolver {
   std::vector<Vec3> half_velocity_;
   std::vector<double> half_density_;
   std::uint64_t builds_ = 0;
+  std::unique_ptr<AdamiWalls> adami_;
+  std::vector<WallSurface> no_walls_;
 };
 
 }  // namespace laden::sph
