@@ -6,7 +6,8 @@
 // `--profile-steps=N [--particles=P] [--lanes=L]` runs N steps after the
 // warm-up without the benchmark harness (for valgrind --tool=callgrind, perf
 // and CPU time), with the pair loop's build of L lanes (2, 4 or 8; default 4,
-// the portable one).
+// the portable one); `--wall-model=adami` closes the box with the fixed wall
+// particles of Adami et al. 2012 instead of the ghosts.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -147,8 +148,9 @@ double cpu_seconds() {
 
 // Fixed number of steps of the 21,000-particle box (or --particles), threads
 // from OMP_NUM_THREADS; prints wall and CPU-time rates.
-int profile(long particles, int steps, int lanes) {
+int profile(long particles, int steps, int lanes, WallModel wall_model) {
   WaterBox box = water_box(particles, lanes);
+  box.parameters.wall_model = wall_model;
   const std::size_t n = box.particles.size();
   WcsphSolver solver(box.parameters, make_kernel("cubic_spline", 1.5 * 0.00533, 3), box.domain,
                      walls_from_domain(box.domain), std::move(box.particles));
@@ -160,8 +162,10 @@ int profile(long particles, int steps, int lanes) {
   const double cpu = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double work = static_cast<double>(n) * steps;
-  std::printf("particles %zu threads %d lanes %d steps %d pairs/particle %.2f\n", n, omp_get_max_threads(), lanes,
-              steps, static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n));
+  std::printf("particles %zu threads %d lanes %d steps %d pairs/particle %.2f wall model %s\n", n,
+              omp_get_max_threads(), lanes, steps,
+              static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n),
+              wall_model == WallModel::adami ? "adami" : "ghost");
   std::printf("wall %.3f s: %.3e particle-steps/s; cpu %.3f s: %.3e particle-steps per cpu-s\n", wall, work / wall,
               cpu, work / cpu);
   return 0;
@@ -172,12 +176,14 @@ int profile(long particles, int steps, int lanes) {
 int main(int argc, char** argv) {
   long particles = 21000;
   int steps = 0, lanes = 4;
+  WallModel wall_model = WallModel::ghost;
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--profile-steps=", 16) == 0) steps = std::atoi(argv[i] + 16);
     if (std::strncmp(argv[i], "--particles=", 12) == 0) particles = std::atol(argv[i] + 12);
     if (std::strncmp(argv[i], "--lanes=", 8) == 0) lanes = std::atoi(argv[i] + 8);
+    if (std::strcmp(argv[i], "--wall-model=adami") == 0) wall_model = WallModel::adami;
   }
-  if (steps > 0) return profile(particles, steps, lanes);
+  if (steps > 0) return profile(particles, steps, lanes, wall_model);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,5 +1,6 @@
 #include "adami_walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace laden::sph {
@@ -24,6 +25,7 @@ struct WallTermConstants {
   double artificial;  // alpha c h; 0: off
   double eta2;        // 0.01 h^2
   double volume;      // V_w
+  bool pressure_floor;  // p_a and p_w at or above 0 in the wall pairs
 };
 
 template <class K>
@@ -37,7 +39,9 @@ void wall_rates(const K& kernel, const Domain& domain, const WallParticles& wall
     if (start[a] == start[a + 1]) continue;
     const Vec3 xa = p.position[a], ua = p.velocity[a];
     const double rho_a = p.density[a], eps_a = p.fluid_fraction[a];
-    const double p_rho2_a = p.pressure[a] / (rho_a * rho_a);
+    // With the floor, the fluid's own tension does not pull it onto the wall either.
+    const double p_a = c.pressure_floor ? std::max(p.pressure[a], 0.0) : p.pressure[a];
+    const double p_rho2_a = p_a / (rho_a * rho_a);
     double drho = 0.0;
     Vec3 acc;
     for (std::uint32_t k = start[a]; k < start[a + 1]; ++k) {
@@ -89,6 +93,7 @@ void AdamiWalls::add_rates(FluidParticles& fluid) {
   c.artificial = r.artificial_viscosity * sound * h;
   c.eta2 = 0.01 * h * h;
   c.volume = particles_.volume;
+  c.pressure_floor = r.wall_pressure_floor;
   std::visit([&](const auto& k) { wall_rates(k, domain_, particles_, state_, neighbours_, c, fluid); }, kernel_);
 }
 

@@ -15,6 +15,7 @@
 // p_f near 0, and above it (a ceiling, the upper part of a side wall) the
 // body-force term of eq. 27 makes p_w negative, so the wall would pull the
 // fluid onto itself; in the dam break a jet then reached the tank's lid.
+// (adami_walls.cpp floors the fluid particle's pressure in the wall pairs too.)
 // with v_w the wall's own velocity (walls[].velocity); the continuity
 // equation sees v_w itself. A wall particle without fluid neighbours keeps
 // p = B and rho = eps rho0 (it interacts with no one).
