@@ -4,6 +4,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "errors.hpp"
+
 namespace laden::sph {
 
 namespace {
@@ -79,7 +83,9 @@ WallParticles build_wall_particles(const Domain& domain, const std::vector<WallS
     for (int a = 0; a < 3; ++a)
       if (std::abs(std::abs(c.axis[a]) - 1.0) < 1e-12) axis = a;
     if (axis < 0 || (dim == 2 && axis != 2))
-      throw std::invalid_argument("build_wall_particles: a cylinder's axis must be a coordinate axis (2D: z)");
+      throw InputError(fmt::format("sph.cylinders[].axis = [{}, {}, {}] ({}): with sph.wall.model = \"adami\" expected "
+                                   "a coordinate axis ([0, 0, 1] in 2D)",
+                                   c.axis.x, c.axis.y, c.axis.z, c.name));
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     std::vector<double> along;
     if (dim == 2) {

@@ -29,6 +29,15 @@ else
 fi
 if [ ! -f "$work/adami/fluid.pvd" ]; then echo "FAIL no VTK frames (fluid.pvd)"; failures=$((failures + 1)); fi
 
+# An unknown wall model is bad input (exit 2) that names the models.
+"$laden" check "$case_file" --set 'sph.wall.model="mdbc"' > "$work/bad.log" 2>&1
+status=$?
+if [ "$status" -eq 2 ] && grep -q 'sph.wall.model' "$work/bad.log" && grep -q 'adami' "$work/bad.log"; then
+  echo "ok   sph.wall.model = \"mdbc\" refused with exit 2, naming the models"
+else
+  echo "FAIL sph.wall.model = \"mdbc\": exit $status, $(tail -2 "$work/bad.log")"; failures=$((failures + 1))
+fi
+
 # The paper's ghost walls, for the record.
 if "$laden" run "$case_file" --out "$work/ghost" "${coarse[@]}" --set 'sph.wall.model="ghost"' > "$work/ghost.log" 2>&1; then
   echo "note ghost: ran to t sqrt(2g/L) = 4.5"
