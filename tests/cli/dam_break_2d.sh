@@ -5,7 +5,8 @@
 # guard trip, and its surge front is within 15% rms of Martin & Moyce's
 # (1952) experiment for t sqrt(2g/L) <= 3 (tools/dam_break_front.py holds the
 # digitised data and its citation). The paper's ghost walls run the same
-# case too; whether they trip the guard is only reported.
+# case too; whether they trip the guard is only reported. A restart from
+# half-way reproduces the state digest.
 set -u
 laden=$1
 source_dir=$2
@@ -14,7 +15,8 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 case_file="$source_dir/cases/sph/dam_break_2d.toml"
 coarse=(--set sph.spacing=0.00825 --set sph.smoothing_length=0.010725 --set case.end_time=0.4127
-        --set case.output_interval=0.0 --set case.checkpoint_interval=0.0)
+        --set case.output_interval=0.0 --set case.checkpoint_interval=0.2)
+digest() { grep -o '"state_digest": *"[^"]*"' "$1/summary.json"; }
 
 if "$laden" run "$case_file" --out "$work/adami" "${coarse[@]}" > "$work/adami.log" 2>&1; then
   echo "ok   adami: ran through the impact to t sqrt(2g/L) = 4.5 with no guard trip"
@@ -28,6 +30,17 @@ else
   echo "FAIL front against Martin & Moyce:"; cat "$work/front.txt"; failures=$((failures + 1))
 fi
 if [ ! -f "$work/adami/fluid.pvd" ]; then echo "FAIL no VTK frames (fluid.pvd)"; failures=$((failures + 1)); fi
+
+# A restart from t = 0.2 s (the wall particles are rebuilt from the
+# geometry) ends with the digest of the run never stopped.
+"$laden" run "$case_file" --out "$work/half" "${coarse[@]}" --set case.end_time=0.2 > "$work/half.log" 2>&1 &&
+  "$laden" run "$case_file" --out "$work/rest" "${coarse[@]}" --restart "$work/half/checkpoint.bin" > "$work/rest.log" 2>&1
+if [ -n "$(digest "$work/adami")" ] && [ "$(digest "$work/adami")" = "$(digest "$work/rest" 2>/dev/null)" ]; then
+  echo "ok   restart from t = 0.2 s: $(digest "$work/rest")"
+else
+  echo "FAIL restart: $(digest "$work/adami") against $(digest "$work/rest" 2>/dev/null) $(tail -2 "$work/rest.log")"
+  failures=$((failures + 1))
+fi
 
 # An unknown wall model is bad input (exit 2) that names the models.
 "$laden" check "$case_file" --set 'sph.wall.model="mdbc"' > "$work/bad.log" 2>&1
