@@ -8,6 +8,7 @@
 
 #include "wall_particles.hpp"
 #include "wall_pressure_extrapolation.hpp"
+#include "wcsph_solver.hpp"
 
 using namespace laden;
 using namespace laden::sph;
@@ -142,5 +143,70 @@ TEST(WallPressureExtrapolation, FreeSlipKeepsTheFluidsTangentialVelocity) {
     // Tangential (x) part kept, normal (y) part mirrored.
     EXPECT_NEAR(state.viscous_velocity[k].x, 0.3, 1e-12);
     EXPECT_NEAR(state.viscous_velocity[k].y, 0.1, 1e-12);
+  }
+}
+
+// A 2D column of water at rest on the hydrostatic line, in a box 0.2 m wide
+// closed by adami wall particles, open on top, n x n particles (depth 0.2 m).
+// The fluid's pair terms are antisymmetric, so the sum of m_a a_a over the
+// fluid at the first evaluation is the walls' force plus the weight. The
+// walls push equally from both sides (x: zero to rounding). Vertically: where
+// the wall particles complete every support, the symmetric pressure term
+// applied to the linear hydrostatic field gives each particle
+// -(1/rho) dp/dy M = g M, with M = -sum_b V_b F(r_ab) (y_b - y_a)^2 the
+// lattice's second moment of the kernel gradient (1 in the continuum), so
+// the net force is (M - 1) times the weight, at any dx. M is summed here on
+// the infinite lattice, independently of the solver. Returns the net
+// vertical force over the weight.
+double net_vertical_force_on_a_column_at_rest(int n) {
+  const double width = 0.2, depth = 0.2, dx = depth / n, g = 9.81, rho0 = 1000.0, c = 20.0;
+  Domain domain = closed_box_2d(WallKind::no_slip);
+  domain.hi = Vec3{width, 1.5 * depth, 0};
+  domain.walls = {plane("xlo", {0, 0, 0}, {1, 0, 0}, WallKind::no_slip),
+                  plane("xhi", {width, 0, 0}, {-1, 0, 0}, WallKind::no_slip),
+                  plane("ylo", {0, 0, 0}, {0, 1, 0}, WallKind::no_slip)};
+  WcsphParameters p;
+  p.rates.eos = {rho0, c, 7.0, 0.0};
+  p.rates.kinematic_viscosity = 1e-6;
+  p.rates.gravity = Vec3{0, -g, 0};
+  p.spacing = dx;
+  p.neighbour_skin = 0.2 * 1.3 * dx;
+  p.wall_model = WallModel::adami;
+  FluidParticles fluid;
+  double mass = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double y = (j + 0.5) * dx;
+      const double rho = p.rates.eos.density_at(rho0 * g * (depth - y));
+      fluid.add(Vec3{(i + 0.5) * dx, y, 0}, Vec3{}, rho, rho * dx * dx);
+      mass += rho * dx * dx;
+    }
+  WcsphSolver solver(p, WendlandC2(1.3 * dx, 2), domain, walls_from_domain(domain), std::move(fluid));
+  solver.initialize();
+  EXPECT_NE(solver.wall_particles(), nullptr);
+  Vec3 force;
+  const auto& q = solver.particles();
+  for (std::size_t a = 0; a < q.size(); ++a) force += q.mass[a] * q.acceleration[a];
+  const double weight = mass * g;
+  EXPECT_LT(std::abs(force.x), 1e-9 * weight) << "n = " << n;
+  return force.y / weight;
+}
+
+TEST(AdamiWalls, CarryTheWeightOfAColumnAtRest) {
+  // M for Wendland C2 at h = 1.3 dx on the square lattice (scale-free: dx = 1).
+  const WendlandC2 kernel(1.3, 2);
+  double M = 0.0;
+  for (int j = -3; j <= 3; ++j)
+    for (int i = -3; i <= 3; ++i) {
+      const double r = std::sqrt(double(i * i + j * j));
+      if (r == 0.0 || r >= kernel.support()) continue;
+      M -= kernel.gradient_over_r(r) * j * j;
+    }
+  for (const int n : {20, 40}) {
+    const double net = net_vertical_force_on_a_column_at_rest(n);
+    std::cout << n << " x " << n << ": net vertical force / weight " << net << ", lattice M - 1 = " << M - 1.0 << "\n";
+    // The rest (0.25% here, the same at both dx) is within the fluid's
+    // compression at the floor, rho0 g H / (rho0 c^2) = 0.49%.
+    EXPECT_NEAR(net, M - 1.0, 9.81 * 0.2 / (20.0 * 20.0)) << "n = " << n;
   }
 }
