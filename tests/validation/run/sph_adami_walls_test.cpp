@@ -17,36 +17,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "paper_case_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct AdamiRun {
-  int exit_code = -1;
-  fs::path out;
-  std::string output;
-  nlohmann::json summary;
-};
+using AdamiRun = laden::testing::PaperCaseRun;
 
 AdamiRun run_adami(const std::string& name, const std::string& out_name, std::vector<std::string> sets,
                    const std::string& extra = "") {
   sets.push_back("sph.wall.model=\"adami\"");
-  AdamiRun r;
-  r.out = fs::temp_directory_path() / "laden-sph-adami-validation" / out_name;
-  fs::remove_all(r.out);
-  fs::create_directories(r.out.parent_path());
-  std::string command = std::string(LADEN_BINARY) + " run " + LADEN_SOURCE_DIR + "/cases/paper/" + name +
-                        ".toml --out " + r.out.string() + " --threads 1 " + extra;
-  for (const auto& s : sets) command += " --set '" + s + "'";
-  const fs::path log = r.out.string() + ".log";
-  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  r.output = text.str();
-  if (fs::exists(r.out / "summary.json")) r.summary = nlohmann::json::parse(std::ifstream(r.out / "summary.json"));
-  return r;
+  return laden::testing::run_paper_case("laden-sph-adami-validation", name, out_name, sets, extra);
 }
 
 }  // namespace

@@ -18,35 +18,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "paper_case_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CaseRun {
-  int exit_code = -1;
-  fs::path out;
-  std::string output;
-  nlohmann::json summary;
-};
+using CaseRun = laden::testing::PaperCaseRun;
 
 CaseRun run_case(const std::string& name, const std::string& out_name, const std::vector<std::string>& sets,
-             const std::string& extra = "") {
-  CaseRun r;
-  r.out = fs::temp_directory_path() / "laden-sph-validation" / out_name;
-  fs::remove_all(r.out);
-  fs::create_directories(r.out.parent_path());
-  std::string command = std::string(LADEN_BINARY) + " run " + LADEN_SOURCE_DIR + "/cases/paper/" + name +
-                        ".toml --out " + r.out.string() + " --threads 1 " + extra;
-  for (const auto& s : sets) command += " --set '" + s + "'";
-  const fs::path log = r.out.string() + ".log";
-  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  r.output = text.str();
-  if (fs::exists(r.out / "summary.json")) r.summary = nlohmann::json::parse(std::ifstream(r.out / "summary.json"));
-  return r;
+                 const std::string& extra = "") {
+  return laden::testing::run_paper_case("laden-sph-validation", name, out_name, sets, extra);
 }
 
 std::string first_line(const fs::path& file) {
