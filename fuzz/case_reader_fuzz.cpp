@@ -2,8 +2,10 @@
 // optionally followed by a line "#--set" and one --set override per line.
 // Everything `laden check` does before it builds the simulation runs: the
 // schema's checks, the domain, the memory estimate and the monitors; the
-// simulation is built too when the estimate is small, so the modules'
-// cross-key checks run. Bad input must end in InputError (exit 2), or
+// simulation is built too when the estimate is below 16 MB, so the modules'
+// cross-key checks run (a full-size paper case, about 48 MB, takes 7 s to
+// build under the fuzzer's instrumentation: the long run's one timeout,
+// kept in fuzz/regressions/case_reader/). Bad input must end in InputError (exit 2), or
 // NumericalError (exit 3) for a set-up that fails numerically; any other
 // exception, a crash or a sanitizer report is a finding.
 #include <cstdint>
@@ -60,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const run::MemoryEstimate memory = run::estimate_memory(config, domain);
     io::OutputDir nowhere(std::filesystem::temp_directory_path() / "laden-fuzz-unused");  // never written
     run::MonitorSet monitors(config, domain, nowhere, config.string("fluid.method"));
-    if (memory.total() < 64e6) registry.make(config.string("fluid.method"), config, domain, nowhere);
+    if (memory.total() < 16e6) registry.make(config.string("fluid.method"), config, domain, nowhere);
   } catch (const InputError&) {
     return 0;  // bad input, told apart: what the program answers with exit 2
   } catch (const NumericalError&) {
