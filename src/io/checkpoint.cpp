@@ -195,6 +195,14 @@ void CheckpointReader::read_bytes(char* data, std::size_t n) {
   position_ += n;
 }
 
+bool CheckpointReader::flag() {
+  static_assert(sizeof(bool) == 1, "flags are written as one byte");
+  unsigned char byte = 0;
+  read_bytes(reinterpret_cast<char*>(&byte), 1);
+  if (byte > 1) fail(fmt::format("a flag holds {}, not 0 or 1: the checkpoint is corrupted", byte));
+  return byte == 1;
+}
+
 std::string CheckpointReader::text() {
   const auto n = value<std::uint64_t>();
   require(n, 1);

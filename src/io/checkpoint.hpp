@@ -105,11 +105,16 @@ class CheckpointReader {
   void tag(const std::string& name);
   template <class T> T value() {
     static_assert(std::is_trivially_copyable_v<T>);
-    T v;
-    read_bytes(reinterpret_cast<char*>(&v), sizeof(T));
-    return v;
+    if constexpr (std::is_same_v<T, bool>) {
+      return flag();  // a byte other than 0 or 1 is not a bool (found by the checkpoint fuzz target)
+    } else {
+      T v;
+      read_bytes(reinterpret_cast<char*>(&v), sizeof(T));
+      return v;
+    }
   }
   template <class T> std::vector<T> array() {
+    static_assert(!std::is_same_v<T, bool>, "store flags as value<bool>() or as bytes");
     const auto n = value<std::uint64_t>();
     require(n, sizeof(T));
     std::vector<T> v(n);
@@ -124,6 +129,7 @@ class CheckpointReader {
     std::uint64_t offset = 0, size = 0;
   };
   [[noreturn]] void fail(const std::string& what) const;
+  bool flag();  // one byte, 0 or 1
   void require(std::uint64_t count, std::size_t item_size);  // count items fit in the open section
   void read_bytes(char* data, std::size_t n);
   std::string raw_text(std::uint64_t limit);

@@ -66,6 +66,28 @@ TEST(CheckpointIntegrity, CarriesIdentityAndReadsBack) {
   r.tag("end");
 }
 
+// A flag byte other than 0 or 1 (with a valid checksum, as the fuzz target
+// makes them) is a corrupted checkpoint, not a bool loaded from garbage.
+TEST(CheckpointIntegrity, FlagOtherThanZeroOrOneIsCorrupted) {
+  const auto file = fresh_file("flag.bin");
+  {
+    CheckpointWriter w(file, "x\n");
+    w.tag("run");
+    w.value<std::uint8_t>(1);
+    w.value<std::uint8_t>(18);
+    w.commit();
+  }
+  CheckpointReader r(file);
+  r.tag("run");
+  EXPECT_TRUE(r.value<bool>());
+  try {
+    r.value<bool>();
+    FAIL() << "a flag of 18 was read as a bool";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a flag holds 18, not 0 or 1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CheckpointIntegrity, TruncatedFileIsToldApart) {
   const auto file = fresh_file("cut.bin");
   write_sample(file);
