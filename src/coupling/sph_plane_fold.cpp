@@ -17,16 +17,17 @@ DemOnlyPlaneFold::DemOnlyPlaneFold(const Domain& domain, double support) : domai
   }
 }
 
-double DemOnlyPlaneFold::distance(const Plane& p, const Vec3& x) const {
-  double d = dot(x - p.point, p.normal);
-  if (p.periodic_axis >= 0) d -= p.length * std::nearbyint(d / p.length);  // the nearest image of the plane
-  return d;
-}
-
-bool DemOnlyPlaneFold::near(const Vec3& x) const {
-  for (const Plane& p : planes_)
-    if (std::abs(distance(p, x)) < support_) return true;
-  return false;
+DemOnlyPlaneFold::NearPlanes DemOnlyPlaneFold::near_planes(const Vec3& x) const {
+  NearPlanes near;
+  for (const Plane& p : planes_) {
+    double d = dot(x - p.point, p.normal);
+    if (p.periodic_axis >= 0) d -= p.length * std::nearbyint(d / p.length);  // the nearest image of the plane
+    if (!(std::abs(d) < support_) || near.count == max_near) continue;
+    near.normal[near.count] = p.normal;
+    near.distance[near.count] = d;
+    ++near.count;
+  }
+  return near;
 }
 
 }  // namespace laden::coupling

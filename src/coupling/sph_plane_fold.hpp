@@ -38,27 +38,21 @@ class DemOnlyPlaneFold {
 
   bool empty() const { return planes_.empty(); }
   // Whether a solid at x lies within the support of a DEM-only plane.
-  bool near(const Vec3& x) const;
+  bool near(const Vec3& x) const { return near_planes(x).count > 0; }
   // W~_ai from W_ai = w for the fluid particle at r_a - r_i = delta (minimum
   // image) of a solid at x.
   template <class K>
   double folded(const K& kernel, double w, const Vec3& delta, const Vec3& x) const {
-    for (const Plane& p : planes_) {
-      const double d_i = distance(p, x);
-      if (!(std::abs(d_i) < support_)) continue;
-      const double d_a = d_i + dot(p.normal, delta);
-      if (d_a * d_i < 0.0) return 0.0;
-      const double mirrored2 = dot(delta, delta) + 4.0 * d_a * d_i;
-      if (mirrored2 < support_ * support_) w += kernel.value(std::sqrt(mirrored2));
-    }
-    return w;
+    return folded(kernel, w, delta, near_planes(x));
   }
   // w[j] = W_ai of the fluid partners index[j] of a solid at x, rewritten as W~_ai.
   template <class K>
   void fold(const K& kernel, const Vec3& x, const Vec3* fluid, const std::uint32_t* index, std::size_t m,
             double* w) const {
-    if (!near(x)) return;
-    for (std::size_t j = 0; j < m; ++j) w[j] = folded(kernel, w[j], domain_.minimum_image(fluid[index[j]] - x), x);
+    const NearPlanes near = near_planes(x);  // once per solid, not once per pair
+    if (near.count == 0) return;
+    for (std::size_t j = 0; j < m; ++j)
+      w[j] = folded(kernel, w[j], domain_.minimum_image(fluid[index[j]] - x), near);
   }
 
  private:
@@ -67,7 +61,27 @@ class DemOnlyPlaneFold {
     int periodic_axis = -1;  // the normal is this periodic axis: distances are wrapped
     double length = 0.0;     // of that axis
   };
-  double distance(const Plane& p, const Vec3& x) const;
+  // The planes within the support of one solid and its signed distances d_i
+  // to them (a solid near more than max_near of them is not a case the fold
+  // serves: the planes would be closer than the support to each other).
+  static constexpr int max_near = 4;
+  struct NearPlanes {
+    int count = 0;
+    Vec3 normal[max_near];
+    double distance[max_near] = {};
+  };
+  NearPlanes near_planes(const Vec3& x) const;
+  template <class K>
+  double folded(const K& kernel, double w, const Vec3& delta, const NearPlanes& near) const {
+    for (int p = 0; p < near.count; ++p) {
+      const double d_i = near.distance[p];
+      const double d_a = d_i + dot(near.normal[p], delta);
+      if (d_a * d_i < 0.0) return 0.0;
+      const double mirrored2 = dot(delta, delta) + 4.0 * d_a * d_i;
+      if (mirrored2 < support_ * support_) w += kernel.value(std::sqrt(mirrored2));
+    }
+    return w;
+  }
 
   Domain domain_;
   double support_;

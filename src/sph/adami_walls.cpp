@@ -20,17 +20,15 @@ namespace {
 
 struct WallTermConstants {
   double support2, nu, delta2, r_floor;
-  double diffusion;   // 2 delta h c; 0: off
-  Vec3 hydrostatic;   // rho0 g / c^2, without periodic components
-  double artificial;  // alpha c h; 0: off
-  double eta2;        // 0.01 h^2
-  double volume;      // V_w
+  DensityDiffusion diffusion;       // as the fluid's pairs (density_diffusion_terms)
+  ArtificialViscosity artificial;   // as the fluid's pairs (artificial_viscosity_terms)
+  double volume;        // V_w
   bool pressure_floor;  // p_a and p_w at or above 0 in the wall pairs
 };
 
 template <class K>
-void wall_rates(const K& kernel, const Domain& domain, const WallParticles& wall, const WallState& s,
-                const WallNeighbours& neighbours, const WallTermConstants& c, FluidParticles& p) {
+void wall_rates(const K& kernel, const Domain& domain, const std::vector<WallSurface>& walls, const WallParticles& wall,
+                const WallState& s, const WallNeighbours& neighbours, const WallTermConstants& c, FluidParticles& p) {
   const std::size_t n = p.owned();
   const auto& start = neighbours.fluid_start();
   const auto& partner = neighbours.fluid_partners();
@@ -53,18 +51,18 @@ void wall_rates(const K& kernel, const Domain& domain, const WallParticles& wall
       const double F = kernel.gradient_over_r(r);  // grad_a W_aw = F r_aw
       const double rho_w = s.density[w], eps_w = s.fluid_fraction[w];
       const double m_w = rho_w * c.volume;
-      // Continuity with the wall's own velocity.
-      drho += m_w * F * dot(ua - s.wall_velocity[w], d);
-      if (c.diffusion > 0.0) {
-        const double psi = rho_a / eps_a - rho_w / eps_w - dot(c.hydrostatic, d);
-        drho += c.volume * c.diffusion * 0.5 * (eps_a + eps_w) * F * psi;
+      // Continuity with the wall's own velocity v_w (walls[].velocity).
+      drho += m_w * F * dot(ua - walls[wall.wall[w]].velocity, d);
+      if (c.diffusion.coefficient > 0.0) {
+        const double psi = rho_a / eps_a - rho_w / eps_w - dot(c.diffusion.hydrostatic, d);
+        drho += c.volume * c.diffusion.coefficient * 0.5 * (eps_a + eps_w) * F * psi;
       }
       // Momentum: pressure, artificial viscosity, Morris viscosity.
       const Vec3 u = ua - s.viscous_velocity[w];
       const double u_dot_d = dot(u, d);
       double pressure = -(p_rho2_a + s.pressure[w] / (rho_w * rho_w)) * F;
-      if (c.artificial > 0.0 && u_dot_d < 0.0)
-        pressure += c.artificial * u_dot_d / ((r2 + c.eta2) * 0.5 * (rho_a + rho_w)) * F;
+      if (c.artificial.coefficient > 0.0 && u_dot_d < 0.0)
+        pressure += c.artificial.coefficient * u_dot_d / ((r2 + c.artificial.eta2) * 0.5 * (rho_a + rho_w)) * F;
       const double viscous = c.nu * (1.0 / rho_a + 1.0 / rho_w) * F * r2 / (r2 + c.delta2);
       acc += m_w * (pressure * d + viscous * u);
     }
@@ -80,21 +78,16 @@ void AdamiWalls::add_rates(FluidParticles& fluid) {
   extrapolate_wall_state(kernel_, domain_, particles_, walls_, neighbours_, fluid, r.eos, r.gravity, r.wall_pressure_floor, state_);
   const double h = kernel_smoothing_length(kernel_);
   const double support = kernel_support(kernel_);
-  const double sound = r.eos.sound_speed;
   WallTermConstants c;
   c.support2 = support * support;
   c.nu = r.kinematic_viscosity;
   c.delta2 = r.delta_ratio * r.delta_ratio * h * h;
   c.r_floor = 1e-9 * h;
-  c.diffusion = 2.0 * r.density_diffusion * h * sound;
-  c.hydrostatic = r.eos.reference_density / (sound * sound) * r.gravity;
-  for (int axis = 0; axis < 3; ++axis)
-    if (domain_.periodic[axis]) c.hydrostatic[axis] = 0.0;
-  c.artificial = r.artificial_viscosity * sound * h;
-  c.eta2 = 0.01 * h * h;
+  c.diffusion = density_diffusion_terms(r, domain_, h);
+  c.artificial = artificial_viscosity_terms(r, h);
   c.volume = particles_.volume;
   c.pressure_floor = r.wall_pressure_floor;
-  std::visit([&](const auto& k) { wall_rates(k, domain_, particles_, state_, neighbours_, c, fluid); }, kernel_);
+  std::visit([&](const auto& k) { wall_rates(k, domain_, walls_, particles_, state_, neighbours_, c, fluid); }, kernel_);
 }
 
 }  // namespace laden::sph

@@ -13,6 +13,22 @@
 
 namespace laden::sph {
 
+DensityDiffusion density_diffusion_terms(const RateParameters& parameters, const Domain& domain, double h) {
+  const double c = parameters.eos.sound_speed;
+  // The hydrostatic part of the density difference, rho0 g . r_ab / c^2, only
+  // along axes that are not periodic: along a periodic axis the body force
+  // is balanced by viscosity or drag, never by a density gradient (the
+  // driven Poiseuille and cylinder-lattice flows).
+  Vec3 hydrostatic = parameters.eos.reference_density / (c * c) * parameters.gravity;
+  for (int axis = 0; axis < 3; ++axis)
+    if (domain.periodic[axis]) hydrostatic[axis] = 0.0;
+  return DensityDiffusion{2.0 * parameters.density_diffusion * h * c, hydrostatic};
+}
+
+ArtificialViscosity artificial_viscosity_terms(const RateParameters& parameters, double h) {
+  return ArtificialViscosity{parameters.artificial_viscosity * parameters.eos.sound_speed * h, 0.01 * h * h};
+}
+
 RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RateParameters parameters)
     : kernel_(kernel), domain_(domain), parameters_(parameters) {
   if (!sph_lanes_run(parameters_.lanes, this_processor()))
@@ -56,16 +72,8 @@ void RateEvaluator::pair_loop(const K& kernel_in, const FluidPairList& list, std
     shared.length[axis] = domain_.hi[axis] - domain_.lo[axis];
     shared.any_periodic = shared.any_periodic || domain_.periodic[axis];
   }
-  const double c = parameters_.eos.sound_speed;
-  // The hydrostatic part of the density difference, rho0 g . r_ab / c^2, only
-  // along axes that are not periodic: along a periodic axis the body force
-  // is balanced by viscosity or drag, never by a density gradient (the
-  // driven Poiseuille and cylinder-lattice flows).
-  Vec3 hydrostatic = parameters_.eos.reference_density / (c * c) * parameters_.gravity;
-  for (int axis = 0; axis < 3; ++axis)
-    if (domain_.periodic[axis]) hydrostatic[axis] = 0.0;
-  shared.diffusion = DensityDiffusion{2.0 * parameters_.density_diffusion * h * c, hydrostatic};
-  shared.artificial = ArtificialViscosity{parameters_.artificial_viscosity * c * h, 0.01 * h * h};
+  shared.diffusion = density_diffusion_terms(parameters_, domain_, h);
+  shared.artificial = artificial_viscosity_terms(parameters_, h);
   shared.wall_index = wall_index_.data();
   shared.near_wall = near_wall_.data();
   thread_batches_.resize(threads);

@@ -37,6 +37,12 @@ struct RateParameters {
   int lanes = 4;
 };
 
+// The constants of delta-SPH and of the artificial viscosity (pair_terms.hpp)
+// for smoothing length h: the fluid pair loop and the wall particles' pass
+// (adami_walls.cpp) use the same ones.
+DensityDiffusion density_diffusion_terms(const RateParameters& parameters, const Domain& domain, double h);
+ArtificialViscosity artificial_viscosity_terms(const RateParameters& parameters, double h);
+
 class RateEvaluator {
  public:
   // Throws std::invalid_argument when parameters.lanes is not a build this

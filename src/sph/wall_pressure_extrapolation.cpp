@@ -37,7 +37,6 @@ void extrapolate(const K& kernel, const Domain& domain, const WallParticles& wal
     }
     const WallSurface& surface = walls[wall.wall[w]];
     const Vec3 v_w = surface.velocity;
-    s.wall_velocity[w] = v_w;
     if (!(sum_W > 0.0)) {
       s.pressure[w] = eos.background_pressure;
       s.fluid_fraction[w] = 1.0;
@@ -78,7 +77,6 @@ void extrapolate_wall_state(const Kernel& kernel, const Domain& domain, const Wa
   state.density.resize(count);
   state.fluid_fraction.resize(count);
   state.viscous_velocity.resize(count);
-  state.wall_velocity.resize(count);
   std::visit([&](const auto& k) { extrapolate(k, domain, wall, walls, neighbours, fluid, eos, gravity, pressure_floor, state); },
              kernel);
 }

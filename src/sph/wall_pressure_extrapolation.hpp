@@ -7,7 +7,8 @@
 // r_wf = r_w - r_f; rho_f the physical density rho_bar_f / eps_f; a_w = 0
 // (walls here move at constant velocity). The wall's fluid fraction is the
 // Shepard mean of eps_f, its superficial density eps_w rho_w.
-// The velocity a wall particle shows the viscous terms:
+// The velocity a wall particle shows the viscous terms, with v_w the wall's
+// own velocity (walls[].velocity; the continuity equation sees v_w itself):
 //   no-slip:   u_w = 2 v_w - v~_w                                               (eq. 23)
 //   free-slip: u_w = v~_w,t + (2 v_w - v~_w)_n  (no shear; the normal part mirrored)
 // With the floor on (sph.wall.pressure_floor, the default) p_w is kept at or
@@ -16,9 +17,8 @@
 // body-force term of eq. 27 makes p_w negative, so the wall would pull the
 // fluid onto itself; in the dam break a jet then reached the tank's lid.
 // (adami_walls.cpp floors the fluid particle's pressure in the wall pairs too.)
-// with v_w the wall's own velocity (walls[].velocity); the continuity
-// equation sees v_w itself. A wall particle without fluid neighbours keeps
-// p = B and rho = eps rho0 (it interacts with no one).
+// A wall particle without fluid neighbours keeps p = B and rho = eps rho0
+// (it interacts with no one).
 #pragma once
 #include <vector>
 
@@ -36,7 +36,6 @@ struct WallState {
   std::vector<double> density;         // superficial, eps_w rho_w
   std::vector<double> fluid_fraction;  // eps_w
   std::vector<Vec3> viscous_velocity;  // u_w of the viscous terms
-  std::vector<Vec3> wall_velocity;     // v_w, in the continuity equation
 };
 
 void extrapolate_wall_state(const Kernel& kernel, const Domain& domain, const WallParticles& wall,
