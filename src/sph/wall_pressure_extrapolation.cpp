@@ -47,14 +47,14 @@ void extrapolate(const K& kernel, const Domain& domain, const WallParticles& wal
     const double extrapolated = (sum_pW + dot(gravity, sum_rho_rW)) / sum_W;  // eq. 27, a_w = 0
     const double p = floor ? std::max(0.0, extrapolated) : extrapolated;
     const double eps = sum_epsW / sum_W;
-    // Inverse of eq:state; the base is kept positive (a wall in tension
-    // beyond -rho0 c^2 / gamma has no density).
-    constexpr double least_base = 1e-3;
-    const double base = std::max((p - eos.background_pressure) / stiffness + 1.0, least_base);
-    const double rho = rho0 * std::pow(base, 1.0 / eos.gamma);
-    s.pressure[w] = base > least_base ? p : eos.background_pressure + stiffness * (std::pow(base, eos.gamma) - 1.0);
+    // Inverse of eq:state (eos.density_at). A wall in tension beyond
+    // -rho0 c^2 / gamma has no density, so the pressure is kept where
+    // (rho / rho0)^gamma is 1e-3 at least, and the density is that pressure's.
+    const double least_pressure = eos.background_pressure + stiffness * (1e-3 - 1.0);
+    const double p_w = std::max(p, least_pressure);
+    s.pressure[w] = p_w;
     s.fluid_fraction[w] = eps;
-    s.density[w] = eps * rho;
+    s.density[w] = eps * eos.density_at(p_w);
     const Vec3 v_fluid = (1.0 / sum_W) * sum_vW;
     const Vec3 mirrored = 2.0 * v_w - v_fluid;  // eq. 23
     if (surface.condition == SlipCondition::no_slip) {

@@ -123,6 +123,38 @@ TEST(WallPressureExtrapolation, ContinuesTheHydrostaticLineBehindTheFloorAndSide
   EXPECT_GT(checked, 160);
 }
 
+// Without the floor, a wall under the fluid's deep tension (beyond
+// -rho0 c^2 / gamma, where eq:state has no density) keeps a pressure and a
+// density that eq:state relates: p_w = p(rho_w), rho_w > 0.
+TEST(WallPressureExtrapolation, DeepTensionKeepsPressureAndDensityOnTheEquationOfState) {
+  const Domain domain = closed_box_2d(WallKind::no_slip);
+  const auto walls = walls_from_domain(domain);
+  const double dx = 0.05;
+  const Kernel kernel = WendlandC2(0.065, 2);
+  const WallParticles wall = build_wall_particles(domain, walls, dx, kernel_support(kernel), 0.0);
+  const TaitEquationOfState eos{1000.0, 20.0, 7.0, 0.0};
+  FluidParticles fluid;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 20; ++i) {
+      fluid.add(Vec3{(i + 0.5) * dx, (j + 0.5) * dx, 0}, Vec3{}, 1000.0, 2.5);
+      fluid.pressure.back() = -2.0 * eos.stiffness();  // twice the tension eq:state can hold
+    }
+  WallNeighbours neighbours(domain, wall.position, kernel_support(kernel));
+  neighbours.build(fluid.position);
+  WallState state;
+  extrapolate_wall_state(kernel, domain, wall, walls, neighbours, fluid, eos, Vec3{}, false, state);
+  int checked = 0;
+  for (std::size_t k = 0; k < wall.size(); ++k) {
+    if (neighbours.wall_start()[k] == neighbours.wall_start()[k + 1]) continue;
+    ASSERT_GT(state.density[k], 0.0);
+    // (rho_w / rho0)^7 = 1e-3 by hand: p = rho0 c^2 / 7 (1e-3 - 1).
+    EXPECT_NEAR(state.pressure[k], eos.stiffness() * (1e-3 - 1.0), 1e-9 * eos.stiffness());
+    EXPECT_NEAR(eos.pressure(state.density[k], state.fluid_fraction[k]), state.pressure[k], 1e-9 * eos.stiffness());
+    ++checked;
+  }
+  EXPECT_GT(checked, 160);
+}
+
 TEST(WallPressureExtrapolation, FreeSlipKeepsTheFluidsTangentialVelocity) {
   const Domain domain = closed_box_2d(WallKind::free_slip);
   const auto walls = walls_from_domain(domain);
