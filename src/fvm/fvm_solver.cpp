@@ -402,6 +402,11 @@ void FvmSolver::restore(FlowState state) {
             state.fluid_fraction_old.size() == padded;
   for (const auto& u : state.velocity) ok = ok && u.size() == padded;
   if (!ok) throw InputError("fvm: checkpoint does not match the grid (fvm.cells or the domain changed)");
+  // Compact, one value per cell, or empty (none pending): scattered on the next step.
+  if (!state.pending_fluid_fraction.empty() && state.pending_fluid_fraction.size() != grid_.cell_count())
+    throw InputError(fmt::format("fvm: checkpoint holds {} pending fluid fractions for {} cells; expected a "
+                                 "checkpoint this program wrote",
+                                 state.pending_fluid_fraction.size(), grid_.cell_count()));
   const std::vector<Vec3> source_explicit = state.source_explicit;
   const std::vector<double> source_implicit = state.source_implicit;
   state_ = std::move(state);

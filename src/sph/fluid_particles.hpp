@@ -44,6 +44,9 @@ struct FluidParticles {
     owned_count = position.size();
   }
   double volume(std::size_t a) const { return mass[a] / density[a]; }
+  // Every array holds one value per particle, and reference_positions (the
+  // neighbour list's) as many; else InputError (a corrupt checkpoint).
+  void require_consistent(std::size_t reference_positions) const;
 };
 
 }  // namespace laden::sph

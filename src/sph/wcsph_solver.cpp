@@ -43,6 +43,7 @@ void WcsphSolver::initialize() {
 }
 
 void WcsphSolver::restore(FluidParticles particles, const std::vector<Vec3>& reference_positions) {
+  particles.require_consistent(reference_positions.size());
   particles_ = std::move(particles);
   build_lists(reference_positions);
   // Pressures are derived; recompute them from the restored densities.
