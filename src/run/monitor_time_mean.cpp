@@ -4,6 +4,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "errors.hpp"
+
 namespace laden::run {
 
 namespace {
@@ -61,6 +65,7 @@ void MonitorTimeMean::save(io::CheckpointWriter& out) const {
 }
 
 void MonitorTimeMean::load(io::CheckpointReader& in) {
+  const std::size_t columns = integral_.size();
   rows_ = in.value<std::uint64_t>();
   first_time_ = in.value<double>();
   last_time_ = in.value<double>();
@@ -69,8 +74,11 @@ void MonitorTimeMean::load(io::CheckpointReader& in) {
   previous_ = in.array<double>();
   finite_sum_ = in.array<double>();
   finite_count_ = in.array<double>();
-  if (integral_.size() != span_.size() || integral_.size() != finite_count_.size())
-    throw std::logic_error("MonitorTimeMean::load: inconsistent checkpoint");
+  for (const auto* v : {&integral_, &span_, &previous_, &finite_sum_, &finite_count_})
+    if (v->size() != columns)
+      throw InputError(fmt::format("checkpoint: a monitor's time mean holds {} values for {} columns; expected a "
+                                   "checkpoint this program wrote",
+                                   v->size(), columns));
 }
 
 }  // namespace laden::run
