@@ -22,6 +22,7 @@ const std::vector<std::string>& run_control_keys() {
       "fvm.max_unconverged_solves",
       "sph.guard.max_density_deviation",
       "sph.guard.max_speed_ratio",
+      "sph.guard.warn_speed_ratio",
   };
   return keys;
 }

@@ -92,6 +92,8 @@ class CoupledFluid {
   // Linear solves that ended above their tolerance (FVM); nullopt for a
   // method without linear solvers.
   virtual std::optional<UnconvergedSolves> unconverged_solves() const { return std::nullopt; }
+  // Warnings raised since the last call (Simulation::take_warnings).
+  virtual std::vector<std::string> take_warnings() { return {}; }
 
   // Output: series.csv columns after the driver's, the fluid's VTK frame.
   virtual std::vector<std::string> series_columns() const { return {}; }

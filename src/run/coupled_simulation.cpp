@@ -156,6 +156,9 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   std::optional<UnconvergedSolves> unconverged_solves() const override {
     return fluid_ ? fluid_->unconverged_solves() : std::nullopt;
   }
+  std::vector<std::string> take_warnings() override {
+    return fluid_ ? fluid_->take_warnings() : std::vector<std::string>{};
+  }
 
   std::unique_ptr<FluidFields> fluid_fields() const override { return fluid_ ? fluid_->fields() : nullptr; }
   const dem::ParticleStore* solid_particles() const override { return &dem_->particles(); }

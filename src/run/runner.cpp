@@ -94,6 +94,7 @@ class RunLoop {
         if (!std::isfinite(sim_.time()))
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
         watch_unconverged_solves();
+        for (const auto& warning : sim_.take_warnings()) out_.log("warning: " + warning);
         sim_.observe(out_);
         observe_monitors();
         if (series_.due(sim_.time())) {

@@ -52,6 +52,9 @@ class Simulation {
   // without. The runner then adds the column unconverged_solves (the running
   // total) to series.csv and the total to summary.json, and logs a warning.
   virtual std::optional<UnconvergedSolves> unconverged_solves() const { return std::nullopt; }
+  // Warnings raised since the last call (the SPH guard's fast-flow warning);
+  // the runner logs each as "warning: ...".
+  virtual std::vector<std::string> take_warnings() { return {}; }
   // What the case's [[monitors]] read (monitor_set.hpp): a view of the fluid
   // as it is now (nullptr without a fluid) and the spheres (nullptr without).
   virtual std::unique_ptr<FluidFields> fluid_fields() const { return nullptr; }

@@ -214,6 +214,7 @@ class SphCoupledFluid final : public CoupledFluid {
     return {"fluid", file};
   }
 
+  std::vector<std::string> take_warnings() override { return solver_->take_warnings(); }
   std::string checkpoint_name() const override { return "sph-dem"; }
   void save_fluid(io::CheckpointWriter& out) const override { save_fluid_state(out, *solver_); }
   void load_fluid(io::CheckpointReader& in) override { load_fluid_state(in, *solver_); }

@@ -77,6 +77,9 @@ void declare_sph_keys(Schema& schema) {
               "stop when |rho_bar/(eps rho0) - 1| exceeds this (exit code 3)")
       .positive();
   schema.real("sph.guard.max_speed_ratio", 1.0, "stop when a speed exceeds this times the sound speed").positive();
+  schema.real("sph.guard.warn_speed_ratio", 0.1,
+              "warn once when max |u| exceeds this times the sound speed (weakly compressible limit; 0: never)")
+      .non_negative();
 
   schema.vec3("sph.flow_control.superficial_velocity", Vec3{},
               "an SPH bed in a periodic column: target mean superficial velocity <eps u> over the container, m/s; "

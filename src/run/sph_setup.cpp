@@ -86,6 +86,7 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   if (config.real("sph.dt.max") > 0.0) p.time_step.maximum = config.real("sph.dt.max");
   p.limits.max_density_deviation = config.real("sph.guard.max_density_deviation");
   p.limits.max_speed_ratio = config.real("sph.guard.max_speed_ratio");
+  p.limits.warn_speed_ratio = config.real("sph.guard.warn_speed_ratio");
   p.wall_model = config.string("sph.wall.model") == "adami" ? sph::WallModel::adami : sph::WallModel::ghost;
 
   c.walls = walls_of(config, domain);

@@ -59,6 +59,7 @@ class SphSimulation final : public Simulation {
     solver_.check(time_);
   }
 
+  std::vector<std::string> take_warnings() override { return solver_.take_warnings(); }
   std::unique_ptr<FluidFields> fluid_fields() const override {
     return std::make_unique<SphFluidFields>(solver_.particles(), domain_, case_.kernel);
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -11,9 +12,20 @@ namespace laden::sph {
 
 namespace {
 
-std::string where(const FluidParticles& p, std::size_t a) {
+// The particle, and the wall nearest to it with its signed distance (negative:
+// behind the wall's surface).
+std::string where(const FluidParticles& p, std::size_t a, const Domain& domain, const std::vector<WallSurface>& walls) {
   const Vec3& x = p.position[a];
-  return fmt::format("fluid particle {} at ({:.6g}, {:.6g}, {:.6g}) m", p.id[a], x.x, x.y, x.z);
+  std::string text = fmt::format("fluid particle {} at ({:.6g}, {:.6g}, {:.6g}) m", p.id[a], x.x, x.y, x.z);
+  const WallSurface* nearest = nullptr;
+  double distance = 0.0;
+  if (is_finite(x))
+    for (const auto& w : walls) {
+      const double d = w.tangent_plane(x, domain).distance;
+      if (!nearest || std::abs(d) < std::abs(distance)) nearest = &w, distance = d;
+    }
+  if (nearest) text += fmt::format(", {:.4g} mm from wall '{}'", 1e3 * distance, nearest->name);
+  return text;
 }
 
 }  // namespace
@@ -36,7 +48,7 @@ void check_stability(const FluidParticles& p, double time, double rho0, double c
     const std::size_t a = bad;
     const double rho = p.density[a] / p.fluid_fraction[a];
     const double speed = norm(p.velocity[a]);
-    const std::string at = fmt::format("t = {:.9g} s: {}", time, where(p, a));
+    const std::string at = fmt::format("t = {:.9g} s: {}", time, where(p, a, domain, walls));
     if (!std::isfinite(rho) || !is_finite(p.velocity[a]) || !is_finite(p.position[a]))
       throw NumericalError(fmt::format("{}: density {} kg/m^3, velocity ({}, {}, {}) m/s is not finite", at, rho,
                                        p.velocity[a].x, p.velocity[a].y, p.velocity[a].z));
@@ -56,7 +68,28 @@ void check_stability(const FluidParticles& p, double time, double rho0, double c
   for (std::size_t a = 0; a < n; ++a)
     for (const auto& w : walls)
       if (w.tangent_plane(p.position[a], domain).distance < 0.0)
-        throw NumericalError(fmt::format("t = {:.9g} s: {} passed through wall '{}'", time, where(p, a), w.name));
+        throw NumericalError(
+            fmt::format("t = {:.9g} s: {} passed through wall '{}'", time, where(p, a, domain, walls), w.name));
+}
+
+std::optional<std::string> fast_flow_warning(const FluidParticles& p, double time, double c,
+                                             const StabilityLimits& limits, const Domain& domain,
+                                             const std::vector<WallSurface>& walls) {
+  if (!(limits.warn_speed_ratio > 0.0)) return std::nullopt;
+  const std::size_t n = p.owned();
+  double fastest = 0.0;
+  std::size_t at = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const double speed = norm(p.velocity[a]);
+    if (speed > fastest) fastest = speed, at = a;
+  }
+  if (!(fastest > limits.warn_speed_ratio * c)) return std::nullopt;
+  const double ratio = fastest / c;
+  return fmt::format("t = {:.9g} s: max |u| / c = {:.3g} ({:.4g} m/s, {}) passed {} (sph.guard.warn_speed_ratio): "
+                     "density errors grow as (u/c)^2 = {:.2g}; set sph.sound_speed to at least {:.4g} m/s "
+                     "(now {:.4g})",
+                     time, ratio, fastest, where(p, at, domain, walls), limits.warn_speed_ratio, ratio * ratio,
+                     fastest / limits.warn_speed_ratio, c);
 }
 
 }  // namespace laden::sph

@@ -103,9 +103,14 @@ void WcsphSolver::scale_velocities(double factor) {
   for (auto& v : particles_.velocity) v *= factor;
 }
 
-void WcsphSolver::check(double time) const {
-  check_stability(particles_, time, parameters_.rates.eos.reference_density, parameters_.rates.eos.sound_speed,
-                  parameters_.limits, domain_, walls_);
+void WcsphSolver::check(double time) {
+  const double c = parameters_.rates.eos.sound_speed;
+  check_stability(particles_, time, parameters_.rates.eos.reference_density, c, parameters_.limits, domain_, walls_);
+  if (warned_fast_flow_) return;
+  if (auto warning = fast_flow_warning(particles_, time, c, parameters_.limits, domain_, walls_)) {
+    warnings_.push_back(std::move(*warning));
+    warned_fast_flow_ = true;
+  }
 }
 
 }  // namespace laden::sph

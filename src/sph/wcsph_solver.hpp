@@ -10,6 +10,8 @@
 // particles (with their last rates) and the neighbour list's reference
 // positions.
 #pragma once
+#include <string>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -50,7 +52,12 @@ class WcsphSolver {
   void advance(double dt);
   // Multiplies every velocity by factor (the settling phase's damping).
   void scale_velocities(double factor);
-  void check(double time) const;
+  // The stability guard (stability_guard.hpp): throws NumericalError; the
+  // first time the flow passes limits.warn_speed_ratio, keeps a warning for
+  // take_warnings().
+  void check(double time);
+  // The warnings kept since the last call (the runner logs them).
+  std::vector<std::string> take_warnings() { return std::exchange(warnings_, {}); }
 
   const FluidParticles& particles() const { return particles_; }
   // For a coupling: fluid fraction and external force per particle.
@@ -83,6 +90,8 @@ class WcsphSolver {
   std::uint64_t builds_ = 0;
   std::unique_ptr<AdamiWalls> adami_;
   std::vector<WallSurface> no_walls_;
+  std::vector<std::string> warnings_;
+  bool warned_fast_flow_ = false;
 };
 
 }  // namespace laden::sph
