@@ -56,6 +56,16 @@ void declare_sph_keys(Schema& schema) {
   schema.string("sph.initial_pressure", "uniform",
                 "uniform: rho = rho0 everywhere; hydrostatic: rho from rho0 g depth below the highest fill box")
       .one_of({"uniform", "hydrostatic"});
+  schema.integer("sph.packing.steps", 0,
+                 "steps of particle packing before t = 0: the start lattice, jittered, relaxed by the fluid solver "
+                 "under a uniform pressure without gravity (a lid at the free surface), so the fluid starts on a "
+                 "stable arrangement (src/run/sph_packing.hpp, docs/sph.md); 0: the lattice as generated")
+      .at_least(0);
+  schema.real("sph.packing.jitter", 0.05, "packing: amplitude of the deterministic start offset, in units of dx")
+      .range(0.0, 0.4);
+  schema.real("sph.packing.pressure", 0.3, "packing: uniform background pressure, in units of rho0 c^2").positive();
+  schema.real("sph.packing.damping_rate", 200.0, "packing: velocity damping rate, 1/s: u *= 1/(1 + rate dt)")
+      .non_negative();
   schema.real("sph.obstacle_clearance", 0.5,
               "no particle is generated closer than this to a cylinder, in units of dx")
       .non_negative();

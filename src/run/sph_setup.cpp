@@ -8,6 +8,7 @@
 #include "errors.hpp"
 #include "lattice.hpp"
 #include "simd_choice.hpp"
+#include "sph_packing.hpp"
 
 namespace laden::run {
 
@@ -117,15 +118,26 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   const double g = norm(c.gravity);
   const Vec3 up = g > 0.0 ? -1.0 * c.gravity / g : Vec3{};
   const double top = fluid_top(boxes, up, dim);
-  for (const auto& pt : points) {
+
+  PackingSettings packing;
+  packing.steps = static_cast<int>(config.integer("sph.packing.steps"));
+  packing.jitter = config.real("sph.packing.jitter");
+  packing.pressure = config.real("sph.packing.pressure");
+  packing.damping_rate = config.real("sph.packing.damping_rate");
+  PackingInput input{p, &c.kernel, c.walls, points, c.spacing, c.reference_density};
+  if (g > 0.0) add_packing_lid(input.walls, up, top);
+  const std::vector<Vec3> positions = pack_lattice(input, domain, packing);
+
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& pt = points[k];
     // Superficial density of a box of spacing s: rho0 (dx/s)^D (lattice.hpp).
     double rho = c.reference_density * std::pow(c.spacing / pt.spacing, dim);
     if (hydrostatic && g > 0.0) {
-      const double depth = std::max(0.0, top - dot(up, pt.position));
+      const double depth = std::max(0.0, top - dot(up, positions[k]));
       rho *= p.rates.eos.density_at(p.rates.eos.background_pressure + c.reference_density * g * depth) /
              c.reference_density;
     }
-    c.particles.add(pt.position, Vec3{}, rho, rho * pt.cell_volume);
+    c.particles.add(positions[k], Vec3{}, rho, rho * pt.cell_volume);
   }
   return c;
 }

@@ -152,24 +152,25 @@ TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
   EXPECT_NE(r.output.find("fluid particle"), std::string::npos) << r.output;
 }
 
-// Open defect: water at rest in the single-particle container (Wendland C2,
-// delta-SPH 0.1, dx = 8 mm, h = 12 mm) does not stay at rest once the
-// settling damping stops at 0.3 s. The walls seed it, but it is the cubic
-// start lattice rearranging under the hydrostatic pressure (with periodic
-// sides a 5% jitter gives more: docs/sph.md), with nothing to dissipate it;
-// sph.artificial_viscosity = 0.05 brings it to 1.3 mm/s, still above the limit.
-// Measured at t = 1.2 s: rms velocity 4.6 mm/s, max speed 27 mm/s. Threshold:
-// 1% of the 2 mm sphere's terminal velocity (0.07 m/s), what a one-way
-// settling test in this fluid needs.
-TEST(SphPaperCases, DISABLED_FluidAtRestInTheSingleParticleContainerStaysStill) {
-  const CaseRun r = run_case("single_particle", "single_particle_fluid_only",
+// Issue 13: water at rest in the single-particle container (Wendland C2,
+// delta-SPH 0.1, dx = 8 mm, h = 12 mm, the case's 0.3 s of settling) stays
+// at rest. On the simple cubic start lattice it does not: under a positive
+// pressure the lattice's long transverse waves have a negative stiffness
+// (docs/sph.md), and the columns along the walls slide (rms 1.55 mm/s with
+// the ghosts, 1.21 mm/s with adami at 1.2 s). The fluid is packed before
+// t = 0 (sph.packing.*, src/run/sph_packing.hpp) into a stable arrangement.
+// Threshold: 1% of the 2 mm sphere's terminal velocity (0.07 m/s), what a
+// one-way settling test in this fluid needs.
+static double rms_velocity_of_fluid_at_rest(const std::string& wall_model) {
+  const CaseRun r = run_case("single_particle", "single_particle_fluid_only_" + wall_model,
                              {"solids.spheres=[]", "sph.spacing=0.008", "sph.smoothing_length=0.012",
-                              "sph.density_diffusion=0.1", "case.end_time=1.2", "case.output_interval=0.0"});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+                              "sph.density_diffusion=0.1", "case.end_time=1.2", "case.output_interval=0.0",
+                              "sph.packing.steps=5000", "sph.wall.model=\"" + wall_model + "\""});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   std::ifstream series(r.out / "series.csv");
   std::string line, last;
   std::getline(series, line);
-  ASSERT_EQ(line.rfind("t,dt,kinetic_energy,", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("t,dt,kinetic_energy,", 0), 0u) << line;
   while (std::getline(series, line))
     if (!line.empty()) last = line;
   std::stringstream row(last);
@@ -177,6 +178,14 @@ TEST(SphPaperCases, DISABLED_FluidAtRestInTheSingleParticleContainerStaysStill) 
   std::getline(row, t, ','), std::getline(row, dt, ','), std::getline(row, kinetic, ',');
   const double mass = 1000.0 * 0.1001 * 0.1001 * 0.1159;  // rho0 times the case file's fill box
   const double rms = std::sqrt(2.0 * std::stod(kinetic) / mass);
-  std::cout << "fluid at rest: rms velocity " << 1000 * rms << " mm/s at t = " << t << " s\n";
-  EXPECT_LT(rms, 0.01 * 0.07);
+  std::cout << "fluid at rest (" << wall_model << "): rms velocity " << 1000 * rms << " mm/s at t = " << t << " s\n";
+  return rms;
+}
+
+TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillGhostWalls) {
+  EXPECT_LT(rms_velocity_of_fluid_at_rest("ghost"), 0.01 * 0.07);
+}
+
+TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillAdamiWalls) {
+  EXPECT_LT(rms_velocity_of_fluid_at_rest("adami"), 0.01 * 0.07);
 }
