@@ -7,9 +7,9 @@
 //     d = 2, 4, 8 mm; for d = 8 mm two-way is slower than one-way.
 //     One-way runs keep the settling damping on to the end: the fluid does
 //     not feel the sphere, and the SPH fluid at rest in this closed box is not
-//     still on its own (the start lattice rearranges, DISABLED_ test in
-//     sph_cases_test.cpp: 4-7 mm/s rms 1 s after the damping stops), which
-//     moved the 2 and 4 mm spheres by +2.6% and -1.9%.
+//     still on its own from the cubic lattice (a saddle of the pressure
+//     term; sph_cases_test.cpp packs it with sph.packing.steps, docs/sph.md),
+//     which moved the 2 and 4 mm spheres by +2.6% and -1.9%.
 //   porous_block_settling: a 7 x 7 x 10 block in a periodic column 7 sphere
 //     spacings wide (the same force balance per unit area), 10 cm above the
 //     bottom, 0.5 s held, delta-SPH 0.1 (eps-aware, docs/sph.md); settling
