@@ -49,6 +49,9 @@ CaseCheck check_case(const CaseRequest& request, const std::function<void(const 
 }
 
 RunOutcome run_case(const RunRequest& request) {
+  // From the start: a SIGINT or SIGTERM during the set-up is noted, and the run
+  // stops after its start checkpoint instead of dying without one.
+  const InterruptWatch interrupts;
   const Schema schema = full_schema();
   const Config config = Config::load(request.input.file, request.input.overrides, schema);
   const Domain domain = domain_from_config(config);
@@ -75,6 +78,7 @@ RunOutcome run_case(const RunRequest& request) {
   run_options.version = request.version;
   run_options.threads = omp_get_max_threads();
   run_options.quiet = request.quiet;
+  run_options.interrupts = &interrupts;
   if (!restart.empty()) {
     run_options.restart = restart;
     // A checkpoint that is truncated, corrupted, of another format or of

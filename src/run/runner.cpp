@@ -53,7 +53,8 @@ class RunLoop {
  public:
   RunLoop(Simulation& sim, const Config& config, io::OutputDir& out, const RunOptions& options)
       : sim_(sim), config_(config), out_(out), options_(options),
-        monitors_(config, domain_from_config(config), out, config.string("fluid.method")) {
+        monitors_(config, domain_from_config(config), out, config.string("fluid.method")),
+        interrupts_(options.interrupts ? *options.interrupts : own_interrupts_.emplace()) {
     const double end = sim.end_time();
     series_.interval = config.real("case.series_interval") > 0 ? config.real("case.series_interval") : end / 500.0;
     frames_.interval = config.real("case.output_interval");
@@ -325,7 +326,8 @@ class RunLoop {
   io::OutputDir& out_;
   const RunOptions& options_;
   MonitorSet monitors_;
-  InterruptWatch interrupts_;
+  std::optional<InterruptWatch> own_interrupts_;  // when the caller installed none
+  const InterruptWatch& interrupts_;
   EventSchedule series_, frames_, checkpoints_;
   double progress_interval_ = 2.0;
   int frame_ = 0;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "interrupt_watch.hpp"
 #include "monitor_set.hpp"
 #include "simulation.hpp"
 
@@ -16,6 +17,10 @@ struct RunOptions {
   int threads = 1;
   std::optional<std::filesystem::path> restart;  // checkpoint to continue from
   bool quiet = false;                            // no progress lines on stdout
+  // Installed by the caller before the case is set up, so a signal during the
+  // set-up is noted too (the run then stops after its start checkpoint); when
+  // null, the run loop installs its own.
+  const InterruptWatch* interrupts = nullptr;
 };
 
 // Runs to the end time. Returns an exit code: ok; numerical_failure after a
