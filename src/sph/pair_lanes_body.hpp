@@ -242,8 +242,8 @@ inline constexpr CompactionTable compaction = make_compaction_table();
 // pairs that add exactly nothing (the particle itself, d = 0); (2) per pack,
 // the kernel factors and the pair terms of pair_terms.hpp (eq:continuity-SPH,
 // eq:momentum-SPH, delta-SPH, artificial viscosity), to a (in lanes,
-// summed at the end) and to each partner; (3) the wall-gradient sums, pair
-// by pair, where a or the partner is near a wall.
+// summed at the end) and to each partner; (3) in the same packs, the
+// wall-gradient sums, where a or the partner is near a wall.
 template <bool with_diffusion, bool with_gradient, class K>
 void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, std::size_t hi) {
   const std::uint32_t* const start = c.start;
@@ -255,7 +255,6 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
   double* const by = c.batch_dy;
   double* const bz = c.batch_dz;
   double* const br2 = c.batch_r2;
-  double* const bF = c.batch_F;
   const double support2 = c.support2, nu = c.nu, delta2 = c.delta2, r_floor = c.r_floor;
   const bool any_periodic = c.any_periodic;
   bool periodic[3];
@@ -306,6 +305,20 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
     // 2. Packs of pairs.
     const Real vax = Real{} + pa.velocity.x, vay = Real{} + pa.velocity.y, vaz = Real{} + pa.velocity.z;
     Real sum_ax{}, sum_ay{}, sum_az{}, sum_drho{};
+    // 3. The wall-gradient sums (GradientSums), where either side of a pair
+    // is near a wall: a's side summed in lanes, the partners' added lane by
+    // lane to their rows; each side weighted by the other side's volume.
+    [[maybe_unused]] bool near = false;
+    [[maybe_unused]] std::int32_t qa = -1;
+    [[maybe_unused]] double p_a = 0.0, volume_a = 0.0;
+    [[maybe_unused]] Real gG[3] = {}, gM[6] = {};
+    if constexpr (with_gradient) {
+      near = c.near_wall[a] != 0;
+      qa = c.wall_index[a];
+      const double rho_a = pa.superficial_density();
+      p_a = pa.pressure_over_density2 * rho_a * rho_a;
+      volume_a = pa.mass * pa.inverse_density;
+    }
     for (std::size_t j = 0; j < m; j += width) {
       const Partners pb = gather(in, bp + j);
       const Real dx = load(bx + j), dy = load(by + j), dz = load(bz + j), r2 = load(br2 + j);
@@ -316,7 +329,6 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
       const Real inverse = 1.0 / (r_safe.v * denominator);
       const Real F = kernel.gradient_over_r(r, Pack(denominator * inverse)).v;
       const Real viscous_F = F * (r2 * r_safe.v * inverse);
-      if constexpr (with_gradient) store(bF + j, F);
       // eq:continuity-SPH
       const Real ux = vax - pb.vx, uy = vay - pb.vy, uz = vaz - pb.vz;
       const Real u_dot_d = ux * dx + uy * dy + uz * dz;
@@ -345,36 +357,51 @@ void particle_range(const K& kernel, const PairLoopContext& c, std::size_t lo, s
       sum_ay += pb.mass * sy;
       sum_az += pb.mass * sz;
       scatter_add(rates, bp + j, -pa.mass * sx, -pa.mass * sy, -pa.mass * sz, drho_b);
+      if constexpr (with_gradient) {
+        if (!near) continue;
+        const Real rho_b = pb.fluid_fraction * pb.physical_density;
+        const Real p_diff = pb.p_rho2 * rho_b * rho_b - p_a;  // p_b - p_a
+        const Real dd[6] = {dx * dx, dx * dy, dx * dz, dy * dy, dy * dz, dz * dz};
+        if (qa >= 0) {
+          const Real w = -(pb.mass * pb.inverse_density) * F;
+          const Real wp = w * p_diff;
+          gG[0] -= wp * dx;
+          gG[1] -= wp * dy;
+          gG[2] -= wp * dz;
+          for (int e = 0; e < 6; ++e) gM[e] += w * dd[e];
+        }
+        std::int32_t qb[width];
+        bool any = false;
+        for (int l = 0; l < width; ++l) {
+          qb[l] = j + l < m ? c.wall_index[bp[j + l]] : -1;  // not the padding
+          any = any || qb[l] >= 0;
+        }
+        if (!any) continue;
+        const Real w = (-volume_a) * F;
+        const Real wp = w * p_diff;
+        double values[9][width];
+        store(values[0], -(wp * dx));
+        store(values[1], -(wp * dy));
+        store(values[2], -(wp * dz));
+        for (int e = 0; e < 6; ++e) store(values[3 + e], w * dd[e]);
+        for (int l = 0; l < width; ++l) {
+          if (qb[l] < 0) continue;
+          GradientSums& g = c.gradients[qb[l]];
+          for (int e = 0; e < 3; ++e) g.G[e] += values[e][l];
+          for (int e = 0; e < 6; ++e) g.M[e] += values[3 + e][l];
+        }
+      }
     }
     PairRate& rate_a = rates[a];
     rate_a.acceleration.x += sum(sum_ax);
     rate_a.acceleration.y += sum(sum_ay);
     rate_a.acceleration.z += sum(sum_az);
     rate_a.density_rate += sum(sum_drho);
-    // 3. Wall-gradient sums, where either side of a pair is near a wall; the
-    // pair adds to the sums of that side, weighted by the other side's volume.
     if constexpr (with_gradient) {
-      if (!c.near_wall[a]) continue;
-      const std::int32_t qa = c.wall_index[a];
-      const double rho_a = pa.superficial_density();
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::uint32_t b = bp[j];
-        const std::int32_t qb = c.wall_index[b];
-        if (qa < 0 && qb < 0) continue;
-        const PairInput& q = in[b];
-        const double F = bF[j];
-        const Vec3 d{bx[j], by[j], bz[j]};
-        const double rho_b = q.superficial_density();
-        const double p_diff = q.pressure_over_density2 * rho_b * rho_b - pa.pressure_over_density2 * rho_a * rho_a;
-        const double dd[6] = {d.x * d.x, d.x * d.y, d.x * d.z, d.y * d.y, d.y * d.z, d.z * d.z};
-        const auto accumulate = [&](GradientSums& g, double w) {
-          g.G[0] -= w * p_diff * d.x;
-          g.G[1] -= w * p_diff * d.y;
-          g.G[2] -= w * p_diff * d.z;
-          for (int e = 0; e < 6; ++e) g.M[e] += w * dd[e];
-        };
-        if (qa >= 0) accumulate(c.gradients[qa], -q.mass * q.inverse_density * F);
-        if (qb >= 0) accumulate(c.gradients[qb], -pa.mass * pa.inverse_density * F);
+      if (qa >= 0) {
+        GradientSums& g = c.gradients[qa];
+        for (int e = 0; e < 3; ++e) g.G[e] += sum(gG[e]);
+        for (int e = 0; e < 6; ++e) g.M[e] += sum(gM[e]);
       }
     }
   }

@@ -47,7 +47,6 @@ struct PairLoopContext {
   double* batch_dy = nullptr;
   double* batch_dz = nullptr;
   double* batch_r2 = nullptr;
-  double* batch_F = nullptr;
 };
 
 }  // namespace laden::sph

@@ -37,7 +37,7 @@ RateEvaluator::RateEvaluator(const Kernel& kernel, const Domain& domain, RatePar
 }
 
 void RateEvaluator::PairBatch::resize(std::size_t size) {
-  for (auto* v : {&dx, &dy, &dz, &r2, &F}) v->resize(size);
+  for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(size);
   partner.resize(size);
 }
 
@@ -103,7 +103,6 @@ void RateEvaluator::pair_loop(const K& kernel_in, const FluidPairList& list, std
     context.batch_dy = batch.dy.data();
     context.batch_dz = batch.dz.data();
     context.batch_r2 = batch.r2.data();
-    context.batch_F = batch.F.data();
     const K kernel = kernel_in;  // in the region: not reached through a pointer to shared data
     if (lanes == 8)
       lanes8::particle_range<with_diffusion, with_gradient>(kernel, context, lo, hi);

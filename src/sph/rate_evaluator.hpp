@@ -52,13 +52,16 @@ class RateEvaluator {
   void evaluate(FluidParticles& particles, const FluidPairList& list, const std::vector<WallSurface>& walls,
                 const GhostLattice& lattice);
   const RateParameters& parameters() const { return parameters_; }
+  // The wall-gradient sums of the last evaluation: row q belongs to the
+  // list's wall_particles()[q]; empty without tangential_pressure_gradient.
+  const std::vector<GradientSums>& wall_gradient_sums() const { return thread_gradients_[0]; }
   const Kernel& kernel() const { return kernel_; }
 
  private:
   // One thread's partners of the current particle that lie inside the support.
   struct PairBatch {
     std::vector<std::uint32_t> partner;
-    std::vector<double> dx, dy, dz, r2, F;
+    std::vector<double> dx, dy, dz, r2;
     void resize(std::size_t size);
   };
 
