@@ -7,7 +7,9 @@
 // warm-up without the benchmark harness (for valgrind --tool=callgrind, perf
 // and CPU time), with the pair loop's build of L lanes (2, 4 or 8; default 4,
 // the portable one); `--wall-model=adami` closes the box with the fixed wall
-// particles of Adami et al. 2012 instead of the ghosts.
+// particles of Adami et al. 2012 instead of the ghosts; `--shuffle` puts
+// the particles in a random order first (seeded), as a fluid that has mixed
+// for a long time holds them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -17,6 +19,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <numeric>
+#include <random>
 #include <fstream>
 #include <string>
 
@@ -148,8 +152,22 @@ double cpu_seconds() {
 
 // Fixed number of steps of the 21,000-particle box (or --particles), threads
 // from OMP_NUM_THREADS; prints wall and CPU-time rates.
-int profile(long particles, int steps, int lanes, WallModel wall_model) {
+// The particles in a random order, each keeping its id.
+void shuffle(FluidParticles& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937(42));
+  FluidParticles out;
+  for (std::size_t a : order) {
+    out.add(p.position[a], p.velocity[a], p.density[a], p.mass[a]);
+    out.id.back() = p.id[a];
+  }
+  p = std::move(out);
+}
+
+int profile(long particles, int steps, int lanes, WallModel wall_model, bool shuffled) {
   WaterBox box = water_box(particles, lanes);
+  if (shuffled) shuffle(box.particles);
   box.parameters.wall_model = wall_model;
   const std::size_t n = box.particles.size();
   WcsphSolver solver(box.parameters, make_kernel("cubic_spline", 1.5 * 0.00533, 3), box.domain,
@@ -162,10 +180,10 @@ int profile(long particles, int steps, int lanes, WallModel wall_model) {
   const double cpu = cpu_seconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double work = static_cast<double>(n) * steps;
-  std::printf("particles %zu threads %d lanes %d steps %d pairs/particle %.2f wall model %s\n", n,
+  std::printf("particles %zu threads %d lanes %d steps %d pairs/particle %.2f wall model %s%s\n", n,
               omp_get_max_threads(), lanes, steps,
               static_cast<double>(solver.neighbours().pair_count()) / static_cast<double>(n),
-              wall_model == WallModel::adami ? "adami" : "ghost");
+              wall_model == WallModel::adami ? "adami" : "ghost", shuffled ? ", shuffled" : "");
   std::printf("wall %.3f s: %.3e particle-steps/s; cpu %.3f s: %.3e particle-steps per cpu-s\n", wall, work / wall,
               cpu, work / cpu);
   return 0;
@@ -177,13 +195,15 @@ int main(int argc, char** argv) {
   long particles = 21000;
   int steps = 0, lanes = 4;
   WallModel wall_model = WallModel::ghost;
+  bool shuffled = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--profile-steps=", 16) == 0) steps = std::atoi(argv[i] + 16);
     if (std::strncmp(argv[i], "--particles=", 12) == 0) particles = std::atol(argv[i] + 12);
     if (std::strncmp(argv[i], "--lanes=", 8) == 0) lanes = std::atoi(argv[i] + 8);
     if (std::strcmp(argv[i], "--wall-model=adami") == 0) wall_model = WallModel::adami;
+    if (std::strcmp(argv[i], "--shuffle") == 0) shuffled = true;
   }
-  if (steps > 0) return profile(particles, steps, lanes, wall_model);
+  if (steps > 0) return profile(particles, steps, lanes, wall_model, shuffled);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

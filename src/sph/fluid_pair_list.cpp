@@ -24,13 +24,16 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
   const bool stencil = fine.cell_stencil_fits(reach());
   if (stencil) fine.build(reference_);
   else cells.build(reference_);
-  const auto order = fine.order();
+  const auto cell_order = stencil ? fine.order() : cells.order();
+  order_.assign(cell_order.begin(), cell_order.end());
+  rank_.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = static_cast<std::uint32_t>(k);
   const CellList::OrderedCoordinates sorted = stencil ? fine.ordered_coordinates() : CellList::OrderedCoordinates{};
   const double *sx = sorted.x.data(), *sy = sorted.y.data(), *sz = sorted.z.data();
 
-  // Each thread gathers the partners of a contiguous block of particles; the
-  // blocks are then concatenated in order, so the list does not depend on the
-  // number of threads.
+  // Each thread gathers the partners of a contiguous block of sorted
+  // particles; the blocks are then concatenated in order, so the list does
+  // not depend on the number of threads.
   const double reach2 = reach() * reach();
   std::vector<std::uint32_t> count(n, 0);
   const int threads = omp_get_max_threads();
@@ -45,21 +48,19 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
     std::vector<std::uint32_t> found;
     for (std::size_t a = lo; a < hi; ++a) {
       found.clear();
-      const Vec3 xa = reference_[a];
+      const Vec3 xa = reference_[order_[a]];
       if (stencil) {
         fine.for_each_cell_near(xa, reach(), [&](std::uint32_t first, std::uint32_t last, const Vec3& shift) {
-          // A cell lists its points by ascending index: skip to those above a.
-          std::uint32_t k = first;
-          while (k < last && order[k] <= a) ++k;
+          // A cell is a range of sorted indices: only those above a.
           const double px = xa.x - shift.x, py = xa.y - shift.y, pz = xa.z - shift.z;
-          for (; k < last; ++k) {
+          for (std::uint32_t k = std::max<std::uint32_t>(first, static_cast<std::uint32_t>(a + 1)); k < last; ++k) {
             const double dx = px - sx[k], dy = py - sy[k], dz = pz - sz[k];
-            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back(order[k]);
+            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back(k);
           }
         });
       } else {
         cells.for_each_near(xa, reach(), [&](std::uint32_t b, const Vec3&, double r2) {
-          if (b > a && r2 < reach2) found.push_back(b);
+          if (rank_[b] > a && r2 < reach2) found.push_back(rank_[b]);
         });
       }
       // In cell order (deterministic: it depends on the positions only).

@@ -4,6 +4,14 @@
 // more than half the skin since the last build, so between rebuilds the list
 // still holds every pair inside the support. The wall contacts (particle,
 // surface) within the same reach are built alongside.
+// The pairs are held in cell order: the particles sorted by the cell of the
+// build's cell list (order(): sorted index k -> particle, rank(): particle
+// -> k), a < b and partners() in that sorted index space, so a particle's
+// partners lie in a few runs of consecutive indices and the pair loop, which
+// works on data copied into that order (rate_evaluator.cpp), reads them from
+// neighbouring memory however the particles have mixed. The particles
+// themselves, their ids and everything written out stay in their own order.
+// The wall contacts are in particle indices.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -28,12 +36,16 @@ class FluidPairList {
   // True when a particle moved more than half the skin since the last build.
   bool needs_rebuild(std::span<const Vec3> positions) const;
 
+  // Sorted index k -> particle, and particle -> k (see above).
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<std::uint32_t>& rank() const { return rank_; }
+  // Partners of the particle of sorted index a, as sorted indices.
   std::span<const std::uint32_t> partners(std::size_t a) const {
     return {partner_.data() + start_[a], partner_.data() + start_[a + 1]};
   }
   const std::vector<std::uint32_t>& starts() const { return start_; }
   const std::vector<std::uint32_t>& partner_indices() const { return partner_; }
-  // Sorted by particle, then by wall index.
+  // Sorted by particle (its own index), then by wall index.
   const std::vector<WallContact>& wall_contacts() const { return contacts_; }
   // The particles with wall contacts, each once, in order; the q-th one's
   // contacts are [contact_start(q), contact_start(q + 1)).
@@ -50,7 +62,8 @@ class FluidPairList {
   Domain domain_;
   double support_, skin_;
   std::vector<Vec3> reference_;       // positions at the last build
-  std::vector<std::uint32_t> start_;  // size n + 1
+  std::vector<std::uint32_t> order_, rank_;
+  std::vector<std::uint32_t> start_;  // size n + 1, by sorted index
   std::vector<std::uint32_t> partner_;
   std::vector<WallContact> contacts_;
   std::vector<std::uint32_t> wall_particles_, contact_start_;

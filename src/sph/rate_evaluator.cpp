@@ -188,8 +188,9 @@ void RateEvaluator::wall_loop(FluidParticles& p, const FluidPairList& list, cons
       add_wall_ghosts(lattice, state, planes[e], walls[contacts[first + e].wall], planes, e, others, other_count,
                       physics, rates);
     }
-    total[a].acceleration += rates.acceleration;
-    total[a].density_rate += rates.density_rate;
+    PairRate& rate = total[list.rank()[a]];
+    rate.acceleration += rates.acceleration;
+    rate.density_rate += rates.density_rate;
   }
 }
 
@@ -198,18 +199,23 @@ void RateEvaluator::evaluate(FluidParticles& p, const FluidPairList& list, const
   const std::size_t n = p.size();
   inputs_.resize(n);
   const auto& eos = parameters_.eos;
+  // The pair loop works in the list's cell order (fluid_pair_list.hpp):
+  // inputs_, the rates and the wall flags are by sorted index k.
+  const auto& order = list.order();
+  const auto& rank = list.rank();
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = order[k];
     const double rho = p.density[a], eps = p.fluid_fraction[a];
     p.pressure[a] = eos.pressure(rho, eps);  // eq:state
-    inputs_[a] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho / eps, eps};
+    inputs_[k] = PairInput{p.position[a], p.velocity[a], p.pressure[a] / (rho * rho), 1.0 / rho, p.mass[a], rho / eps, eps};
   }
   const bool gradient = parameters_.tangential_pressure_gradient && !list.wall_particles().empty();
   if (gradient && near_wall_version_ != list.version()) {
     // Both depend on the list only.
     wall_index_.assign(n, -1);
     for (std::size_t q = 0; q < list.wall_particles().size(); ++q)
-      wall_index_[list.wall_particles()[q]] = static_cast<std::int32_t>(q);
+      wall_index_[rank[list.wall_particles()[q]]] = static_cast<std::int32_t>(q);
     near_wall_.assign(n, 0);
     const auto& start = list.starts();
     const auto& partner = list.partner_indices();
@@ -236,8 +242,9 @@ void RateEvaluator::evaluate(FluidParticles& p, const FluidPairList& list, const
   const Vec3 g = parameters_.gravity;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    p.density_rate[a] = total[a].density_rate;
-    p.acceleration[a] = total[a].acceleration + g + p.external_force[a] / p.mass[a];
+    const PairRate& rate = total[rank[a]];
+    p.density_rate[a] = rate.density_rate;
+    p.acceleration[a] = rate.acceleration + g + p.external_force[a] / p.mass[a];
   }
 }
 

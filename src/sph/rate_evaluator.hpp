@@ -7,7 +7,9 @@
 // (pair_lanes.hpp).
 // Threads split the half pair list into blocks of equal pair count; each
 // thread accumulates into its own buffer and the buffers are added in thread
-// order, so results are deterministic for a given thread count.
+// order, so results are deterministic for a given thread count. The loop
+// runs in the pair list's cell order (fluid_pair_list.hpp): the inputs are
+// copied into it and the rates copied back to the particles' own order.
 #pragma once
 #include <vector>
 
@@ -76,7 +78,7 @@ class RateEvaluator {
   std::vector<PairInput> inputs_;
   std::vector<std::vector<PairRate>> thread_rates_;  // [0] is the result
   std::vector<std::size_t> thread_start_;
-  std::vector<std::int32_t> wall_index_;  // index among the wall particles, or -1
+  std::vector<std::int32_t> wall_index_;  // by sorted index: index among the wall particles, or -1
   std::vector<std::uint8_t> near_wall_;   // a or a listed partner has a wall index
   std::uint64_t near_wall_version_ = 0;   // the list version near_wall_ was made for
   std::vector<std::vector<GradientSums>> thread_gradients_;  // [0] is the result
