@@ -7,7 +7,9 @@
 // (pair_lanes.hpp).
 // Threads split the half pair list into blocks of equal pair count; each
 // thread accumulates into its own buffer and the buffers are added in thread
-// order, so results are deterministic for a given thread count.
+// order, so results are deterministic for a given thread count. The loop
+// runs in the pair list's cell order (fluid_pair_list.hpp): the inputs are
+// copied into it and the rates copied back to the particles' own order.
 #pragma once
 #include <vector>
 
@@ -52,13 +54,16 @@ class RateEvaluator {
   void evaluate(FluidParticles& particles, const FluidPairList& list, const std::vector<WallSurface>& walls,
                 const GhostLattice& lattice);
   const RateParameters& parameters() const { return parameters_; }
+  // The wall-gradient sums of the last evaluation: row q belongs to the
+  // list's wall_particles()[q]; empty without tangential_pressure_gradient.
+  const std::vector<GradientSums>& wall_gradient_sums() const { return thread_gradients_[0]; }
   const Kernel& kernel() const { return kernel_; }
 
  private:
   // One thread's partners of the current particle that lie inside the support.
   struct PairBatch {
     std::vector<std::uint32_t> partner;
-    std::vector<double> dx, dy, dz, r2, F;
+    std::vector<double> dx, dy, dz, r2;
     void resize(std::size_t size);
   };
 
@@ -73,7 +78,7 @@ class RateEvaluator {
   std::vector<PairInput> inputs_;
   std::vector<std::vector<PairRate>> thread_rates_;  // [0] is the result
   std::vector<std::size_t> thread_start_;
-  std::vector<std::int32_t> wall_index_;  // index among the wall particles, or -1
+  std::vector<std::int32_t> wall_index_;  // by sorted index: index among the wall particles, or -1
   std::vector<std::uint8_t> near_wall_;   // a or a listed partner has a wall index
   std::uint64_t near_wall_version_ = 0;   // the list version near_wall_ was made for
   std::vector<std::vector<GradientSums>> thread_gradients_;  // [0] is the result
