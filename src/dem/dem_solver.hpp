@@ -24,6 +24,7 @@
 #include "periodic_box.hpp"
 #include "contact_extras.hpp"
 #include "sphere_insertion.hpp"
+#include "wall_loads.hpp"
 
 namespace laden::dem {
 
@@ -83,6 +84,8 @@ class DemSolver {
   bool pours() const { return inserter_.has_value(); }
 
   ContactCounts contact_counts() const;
+  // What the spheres put on each wall of domain().walls now (wall_loads.hpp).
+  WallLoads wall_loads() const { return dem::wall_loads(neighbours_, domain_.walls.size()); }
   // Tangential history of sphere i with wall w (zero when not in contact).
   Vec3 wall_history(std::size_t i, std::size_t w) const {
     return neighbours_.wall_history_of(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));

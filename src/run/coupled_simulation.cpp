@@ -129,8 +129,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   std::vector<std::string> series_columns() const override {
     if (!fluid_) return dem_series_columns();
     if (analysis_) return analysis_->series_columns();
-    std::vector<std::string> columns{"dt", "solid_velocity_x", "solid_velocity_y", "solid_velocity_z",
-                                     "mean_solid_fluid_fraction"};
+    std::vector<std::string> columns{"dt",          "solid_velocity_x", "solid_velocity_y", "solid_velocity_z",
+                                     "mean_solid_fluid_fraction", "fluid_force_x", "fluid_force_y", "fluid_force_z"};
     for (auto& c : fluid_->series_columns()) columns.push_back(std::move(c));
     return columns;
   }
@@ -143,7 +143,12 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
     double eps = 0.0;
     for (std::size_t i = 0; i < p.owned(); ++i) v += p.velocity[i], eps += by_id_eps_[p.id[i]];
     const double n = std::max<double>(1.0, p.owned());
-    std::vector<double> values{last_dt_, v.x / n, v.y / n, v.z / n, eps / n};
+    // The fluid's force on all the spheres over the last step, F_int of
+    // eq:sp_newton (drag share and pressure force, buoyancy included), N.
+    Vec3 fluid_force;
+    for (const auto& s : fluid_->interactions()) fluid_force += s.interaction;
+    std::vector<double> values{last_dt_, v.x / n, v.y / n, v.z / n, eps / n, fluid_force.x, fluid_force.y,
+                               fluid_force.z};
     for (double x : fluid_->series_values()) values.push_back(x);
     return values;
   }
@@ -159,6 +164,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
 
   std::unique_ptr<FluidFields> fluid_fields() const override { return fluid_ ? fluid_->fields() : nullptr; }
   const dem::ParticleStore* solid_particles() const override { return &dem_->particles(); }
+  std::optional<dem::WallLoads> wall_loads() const override { return dem_->wall_loads(); }
 
   bool done() const override { return analysis_ && analysis_->done(); }
 

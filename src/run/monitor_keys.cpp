@@ -55,6 +55,10 @@ void declare_monitor_keys(Schema& s) {
           .positive()
           .optional();
   fraction.upper = 1.0;  // (0, 1]
+  s.strings("monitors[].walls", {},
+            "wall_force: the DEM walls whose contact loads are summed, by name (box faces \"xlo\" .. \"zhi\", "
+            "or walls[].name), e.g. [\"distributor\"]")
+      .optional();
   s.string("monitors[].side", "", "fluid_extent: the largest or the smallest coordinate; default \"max\"")
       .one_of({"max", "min"})
       .optional();

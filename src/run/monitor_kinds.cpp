@@ -34,6 +34,7 @@ const std::vector<MonitorKind>& monitor_kinds() {
        make_solids_monitor},
       {"fluid_extent", {"axis", "side"}, true, true, false, make_fluid_extent_monitor},
       {"energy", {}, false, false, false, make_energy_monitor},
+      {"wall_force", {"walls"}, false, false, true, make_wall_force_monitor},
   };
   return kinds;
 }

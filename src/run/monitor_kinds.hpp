@@ -11,6 +11,7 @@
 //   solids          statistics of a set of spheres, kinetic energy, bed height
 //   fluid_extent    largest or smallest fluid coordinate (SPH: free surface, surge front)
 //   energy          kinetic energy of fluid and solids
+//   wall_force      the contact forces the spheres put on DEM walls (plates included)
 #pragma once
 #include <functional>
 #include <memory>
@@ -43,5 +44,6 @@ std::unique_ptr<Monitor> make_region_average_monitor(const Config& table, const 
 std::unique_ptr<Monitor> make_solids_monitor(const Config& table, const MonitorContext& context);
 std::unique_ptr<Monitor> make_fluid_extent_monitor(const Config& table, const MonitorContext& context);
 std::unique_ptr<Monitor> make_energy_monitor(const Config& table, const MonitorContext& context);
+std::unique_ptr<Monitor> make_wall_force_monitor(const Config& table, const MonitorContext& context);
 
 }  // namespace laden::run

@@ -82,10 +82,13 @@ void MonitorSet::open(Entry& e) {
   e.file = std::make_unique<io::CsvWriter>(out_->file("monitors/" + e.name + ".csv"), header);
 }
 
-void MonitorSet::observe(double t, const FluidFields* fluid, const dem::ParticleStore* solids) {
+void MonitorSet::observe(double t, const FluidFields* fluid, const dem::ParticleStore* solids,
+                         const dem::WallLoads* walls) {
   for (Entry& e : entries_) {
     if (!e.schedule.due(t)) continue;
-    std::vector<double> values = e.monitor->measure(fluid, solids);
+    if (e.monitor->reads_walls() && !walls) throw std::logic_error("wall monitor observed without wall loads");
+    std::vector<double> values = e.monitor->reads_walls() ? e.monitor->measure_walls(*walls)
+                                                          : e.monitor->measure(fluid, solids);
     open(e);
     std::vector<double> row = values;
     row.insert(row.begin(), t);

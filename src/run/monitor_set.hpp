@@ -50,8 +50,10 @@ class MonitorSet {
   // Some monitor has a row due at t.
   bool due(double t) const;
   // Writes the rows due at t. fluid: null for fluid.method = "none"; solids:
-  // null for a case without spheres (the store's [0, owned) are read).
-  void observe(double t, const FluidFields* fluid, const dem::ParticleStore* solids);
+  // null for a case without spheres (the store's [0, owned) are read); walls:
+  // the loads on the DEM walls, null for a case without spheres.
+  void observe(double t, const FluidFields* fluid, const dem::ParticleStore* solids,
+               const dem::WallLoads* walls = nullptr);
   void flush();
   // Fills results["monitors"] (nothing for a case without monitors) and flushes the files.
   void finish(nlohmann::json& results);

@@ -208,7 +208,8 @@ class RunLoop {
   void observe_monitors() {
     if (!monitors_.due(sim_.time())) return;
     const auto fluid = sim_.fluid_fields();
-    monitors_.observe(sim_.time(), fluid.get(), sim_.solid_particles());
+    const auto walls = sim_.wall_loads();
+    monitors_.observe(sim_.time(), fluid.get(), sim_.solid_particles(), walls ? &*walls : nullptr);
   }
 
   // Counts the linear solves that did not converge (FVM): a warning in the

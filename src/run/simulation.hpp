@@ -15,6 +15,7 @@
 #include "domain.hpp"
 #include "fluid_fields.hpp"
 #include "particle_store.hpp"
+#include "wall_loads.hpp"
 #include "output_dir.hpp"
 #include "unconverged_solves.hpp"
 
@@ -56,6 +57,8 @@ class Simulation {
   // as it is now (nullptr without a fluid) and the spheres (nullptr without).
   virtual std::unique_ptr<FluidFields> fluid_fields() const { return nullptr; }
   virtual const dem::ParticleStore* solid_particles() const { return nullptr; }
+  // and the loads the spheres put on the DEM walls (nullopt without a DEM).
+  virtual std::optional<dem::WallLoads> wall_loads() const { return std::nullopt; }
   virtual void save(io::CheckpointWriter& out) const = 0;
   virtual void load(io::CheckpointReader& in) = 0;
   // Final results: writes profiles, fills the "results" object of summary.json.
