@@ -32,6 +32,13 @@ For each run it computes, from published formulas only (not from the code's drag
   the crossing of the local Ergun line and the plateau;
 - Wen and Yu (1966): Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7, for reference.
 
+- the force balance on the spheres over the plateau (FVM runs with the monitors "plate" and
+  "side_walls", kind wall_force, and series.csv's fluid_force_z, the fluid's force on all
+  spheres): the buoyant weight N (rho_s - rho_f) V g against the fluid's force beyond the
+  buoyancy N rho_f V g (the drag share, the pressure-drop side), the plate's load and the
+  side walls' vertical load, in N; and the fluid's own pressure drop dp_bed A against that
+  drag share (equal in a fluid that receives what the spheres feel);
+
 Writes REPORT_FOLDER/{summary.csv, index.html} and, with matplotlib, dp.png and
 bed.png; prints summary.csv.
 """
@@ -166,6 +173,8 @@ def analyse(run):
         monitor = [m for t, m in zip(times, dp_monitor) if t >= ramp_start]
         monitor_rows = [m for s, m in zip(series, monitor) if s[5] and s[0] > 0.9 * max(u)]
         monitor_plateau = sum(monitor_rows) / len(monitor_rows)
+    balance = force_balance(run, method, plateau_rows[0][0] if plateau_rows else 0.0, times, velocity, dp_bed,
+                            n * math.pi * d**3 / 6 * rho_f * g, area)
     resting = int(bottom[-1]["n"])
     weight_lifted = weight * (n - resting) / n
     u_mf = float("nan")
@@ -201,11 +210,36 @@ def analyse(run):
         "u_mf_vs_height_eps_crossing": u_mf / u_cross_height - 1,
         "u_mf_local_ergun_plateau_crossing": u_cross_local,
         "u_mf_wen_yu": u_mf_wen_yu,
+        **balance,
         "bed_top_fixed": top_fixed,
         "bed_top_end": series[-1][3],
         "eps_end": series[-1][2],
         "_series": (u, dpb, [s[2] for s in series], [s[3] for s in series], eps_fixed, d, mu, rho_f, solid_per_area,
                     weight, per_length, [s[0] for s in fixed], [ergun_local(s[0], s[4]) + a for s, a in zip(fixed, acc)]),
+    }
+
+
+def force_balance(run, method, u_from, times, velocity, dp_bed, buoyancy, area):
+    """Means over the rows at U >= u_from (the plateau) of the loads on the spheres, N."""
+    files = [os.path.join(run, "monitors", f + ".csv") for f in ("plate", "side_walls")]
+    if method != "fvm" or not all(os.path.isfile(f) for f in files):
+        return {}
+    plate, walls = (rows_at(list(csv.DictReader(open(f))), times) for f in files)
+    series = rows_at(list(csv.DictReader(open(os.path.join(run, "series.csv")))), times)
+    if "fluid_force_z" not in series[0]:
+        return {}
+    keep = [k for k, u in enumerate(velocity) if u >= u_from and times[k] >= times[0]]
+    mean = lambda xs: sum(xs[k] for k in keep) / len(keep)
+    drag = mean([float(r["fluid_force_z"]) - buoyancy for r in series])  # the drag share, beyond the buoyancy
+    on_plate = mean([-float(r["fz"]) for r in plate])  # what the plate holds up (the spheres push it down)
+    on_walls = mean([-float(r["fz"]) for r in walls])
+    fluid = mean([p * area for p in dp_bed])
+    return {
+        "balance_drag_share_N": drag,
+        "balance_plate_N": on_plate,
+        "balance_side_walls_N": on_walls,
+        "balance_fluid_dp_N": fluid,
+        "balance_fluid_dp_vs_drag_share": fluid / drag - 1,
     }
 
 
