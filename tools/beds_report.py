@@ -25,7 +25,8 @@ For each run it computes, from published formulas only (not from the code's drag
   volume V_s = L (1 - eps) A, and integrated over the method's own eps along the
   axis (monitor "axis"), both plus the ramp's acceleration of the fluid, rho_f dU/dt
   times the integral of dz / eps between the levels;
-- the plateau (the last tenth of the ramp) against W/A and against the weight of
+- the plateau (the bed held at the top velocity, from 0.4 s after the ramp; a run that ends with
+  the ramp: its last tenth) against W/A and against the weight of
   the spheres off the distributor plate (monitor "bottom": those left touching it);
 - U_mf measured (where dp_bed first reaches the plateau, linear between rows)
   against the crossing of Ergun's line (at the monitor's eps) and W/A, and against
@@ -37,7 +38,7 @@ For each run it computes, from published formulas only (not from the code's drag
   spheres): the buoyant weight N (rho_s - rho_f) V g against the fluid's force beyond the
   buoyancy N rho_f V g (the drag share, the pressure-drop side), the plate's load and the
   side walls' vertical load, in N; and the fluid's own pressure drop dp_bed A against that
-  drag share (equal in a fluid that receives what the spheres feel);
+  drag share (equal in a fluid that receives what the spheres feel), over the plateau's rows;
 
 Writes REPORT_FOLDER/{summary.csv, index.html} and, with matplotlib, dp.png and
 bed.png; prints summary.csv.
@@ -166,14 +167,19 @@ def analyse(run):
     vs_bulk = [s[1] / (bulk(s[0], eps_fixed) + a) - 1 for s, a in zip(fixed, acc)]
     vs_height = [s[1] / (bulk(s[0], eps_height) + a) - 1 for s, a in zip(fixed, acc)]
     local = [s[1] / (ergun_local(s[0], s[4]) + a) - 1 for s, a in zip(fixed, acc)]
-    plateau_rows = [s for s in series if s[5] and s[0] > 0.9 * max(u)]
+    # the plateau: the steady bed held at the top velocity, from 0.4 s after the ramp (as experiments
+    # measure it: while it lifts, the bed rises as a plug the side walls hold back); a run that ends
+    # with the ramp: its last tenth
+    held = [s for t, s in zip([t for t in times if t >= ramp_start], series) if t >= ramp_end + 0.4 - 1e-9]
+    plateau_rows = held or [s for s in series if s[5] and s[0] > 0.9 * max(u)]
+    plateau_from = ramp_end + 0.4 if held else None
     dp_plateau = sum(s[1] for s in plateau_rows) / len(plateau_rows)
     monitor_plateau = float("nan")
     if method == "sph":
         monitor = [m for t, m in zip(times, dp_monitor) if t >= ramp_start]
         monitor_rows = [m for s, m in zip(series, monitor) if s[5] and s[0] > 0.9 * max(u)]
         monitor_plateau = sum(monitor_rows) / len(monitor_rows)
-    balance = force_balance(run, method, plateau_rows[0][0] if plateau_rows else 0.0, times, velocity, dp_bed,
+    balance = force_balance(run, method, plateau_from, 0.9 * max(u), times, velocity, dp_bed,
                             n * math.pi * d**3 / 6 * rho_f * g, area)
     resting = int(bottom[-1]["n"])
     weight_lifted = weight * (n - resting) / n
@@ -219,8 +225,9 @@ def analyse(run):
     }
 
 
-def force_balance(run, method, u_from, times, velocity, dp_bed, buoyancy, area):
-    """Means over the rows at U >= u_from (the plateau) of the loads on the spheres, N."""
+def force_balance(run, method, t_from, u_from, times, velocity, dp_bed, buoyancy, area):
+    """Means over the plateau's rows (t >= t_from, the held bed; without: U >= u_from) of the loads on
+    the spheres, N."""
     files = [os.path.join(run, "monitors", f + ".csv") for f in ("plate", "side_walls")]
     if method != "fvm" or not all(os.path.isfile(f) for f in files):
         return {}
@@ -228,7 +235,7 @@ def force_balance(run, method, u_from, times, velocity, dp_bed, buoyancy, area):
     series = rows_at(list(csv.DictReader(open(os.path.join(run, "series.csv")))), times)
     if "fluid_force_z" not in series[0]:
         return {}
-    keep = [k for k, u in enumerate(velocity) if u >= u_from and times[k] >= times[0]]
+    keep = [k for k, u in enumerate(velocity) if (times[k] >= t_from - 1e-9 if t_from is not None else u >= u_from)]
     mean = lambda xs: sum(xs[k] for k in keep) / len(keep)
     drag = mean([float(r["fluid_force_z"]) - buoyancy for r in series])  # the drag share, beyond the buoyancy
     on_plate = mean([-float(r["fz"]) for r in plate])  # what the plate holds up (the spheres push it down)

@@ -128,6 +128,10 @@ void FvmSolidCoupling::momentum_source(std::vector<Vec3>& S, std::vector<double>
   const double inverse_volume = 1.0 / grid_.cell_volume();
   S.assign(grid_.cell_count(), Vec3{});
   K.assign(grid_.cell_count(), 0.0);
+  if (drag_share_source_) {
+    drag_share_source(S, K);
+    return;
+  }
   for (std::size_t i = 0; i < cell_of_solid_.size(); ++i) {
     if (kernel_) {  // the weights sample() used, at the same positions
       for (std::uint32_t q = weight_start_[i]; q < weight_start_[i + 1]; ++q) {
@@ -151,6 +155,29 @@ void FvmSolidCoupling::momentum_source(std::vector<Vec3>& S, std::vector<double>
       continue;
     }
     S[cell_of_solid_[i]] -= f;
+  }
+}
+
+// The drag share each solid felt, s_i F_D,i (F_D the mean of the DEM
+// sub-steps after replace_drag), spread with the weights of sample(); the
+// fluid receives it with eps_f on the faces (fvm_solver.hpp). Lift and added
+// mass join as -F_x,i / eps_i, so that eps_f brings them back near -F_x,i.
+void FvmSolidCoupling::drag_share_source(std::vector<Vec3>& S, std::vector<double>& K) const {
+  const double inverse_volume = 1.0 / grid_.cell_volume();
+  for (std::size_t i = 0; i < cell_of_solid_.size(); ++i) {
+    const SolidInteraction& s = interactions_[i];
+    const double k = s.drag_share * coefficient_[i] * inverse_volume;
+    Vec3 f = (s.drag_share * inverse_volume) * s.drag;
+    if (has_extra_forces_) f += (inverse_volume / samples_[i].fluid_fraction) * s.extra_unscaled;
+    const auto add = [&](std::size_t c, double w) {
+      K[c] += w * k;
+      S[c] -= w * f;
+    };
+    if (kernel_) {
+      for (std::uint32_t q = weight_start_[i]; q < weight_start_[i + 1]; ++q) add(weight_cell_[q], weight_value_[q]);
+      continue;
+    }
+    add(cell_of_solid_[i], 1.0);
   }
 }
 

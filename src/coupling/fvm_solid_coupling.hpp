@@ -69,6 +69,11 @@ class FvmSolidCoupling {
 
   // -f_int of eq:fvm_momentum from the last sample(), per cell (compact).
   void momentum_source(std::vector<Vec3>& explicit_force_density, std::vector<double>& implicit_coefficient) const;
+  // fvm.momentum_exchange = "drag_share" (fvm::FvmSettings::drag_share_source):
+  // momentum_source() gives, per cell, the drag share the solids felt per
+  // volume, S = -sum w s_i F_D,i / V_c (s_i = drag_share, 1 / eps_i), and
+  // K' = sum w s_i beta_i / V_c; the solver scales both by eps_f on the faces.
+  void set_drag_share_source(bool on) { drag_share_source_ = on; }
   // sum_i F_D,i of the last sample() (the fluid receives minus this).
   Vec3 total_drag() const;
 
@@ -78,6 +83,7 @@ class FvmSolidCoupling {
   double total_solid_volume() const;  // sum_c (1 - eps_c) V_c of the last update
 
  private:
+  void drag_share_source(std::vector<Vec3>& S, std::vector<double>& K) const;
   fvm::Grid grid_;
   PorosityTransferGrid transfer_;
   PorosityMapping mapping_;
@@ -93,7 +99,8 @@ class FvmSolidCoupling {
   std::vector<std::size_t> cell_of_solid_;  // cell containing each solid at the last sample()
   std::vector<double> coefficient_;         // beta_i of the last sample()
   std::vector<Vec3> solid_velocity_;        // v_i of the last sample()
-  bool has_extra_forces_ = false;           // add_forces() since the last sample()
+  bool has_extra_forces_ = false;
+  bool drag_share_source_ = false;           // add_forces() since the last sample()
   // u_f of the cells read by the last sample() (cell sampling): valid where
   // velocity_stamp_ equals sample_stamp_.
   std::vector<Vec3> interstitial_velocity_;

@@ -46,6 +46,14 @@ struct FvmSettings {
   // NumericalError once one equation (a momentum component or the pressure) has
   // ended above its tolerance in this many consecutive steps; 0: only count them.
   int max_unconverged_solves = 3;
+  // The coupling's momentum source per cell (set_momentum_source): false, the
+  // face takes the mean S_f - K_f u_f of its two cells; true
+  // (fvm.momentum_exchange = "drag_share"), the cells hold the drag share the
+  // solids felt per volume, g (S = -g, on the fluid) and its K' = dg/du, and
+  // the face takes eps_f [S_f - K'_f (u_f - u_f^n)]: in a steady state the
+  // fluid's excess pressure gradient is then exactly the solids' drag share,
+  // so the bed's pressure drop equals the drag the spheres feel.
+  bool drag_share_source = false;
 };
 
 struct StepReport {

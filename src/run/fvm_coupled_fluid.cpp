@@ -43,6 +43,7 @@ class FvmCoupledFluid final : public CoupledFluid {
         fluid_.grid(), fvm_porosity_mapping_from_config(config, fluid_.grid()), fvm_velocity_sampling(config),
         coupling::make_drag_law_registry().make(config.string("coupling.drag"), config), fluid_.settings().density,
         fluid_.settings().viscosity);
+    coupling_->set_drag_share_source(fluid_.settings().drag_share_source);
     coupling_->update_fluid_fraction(solids);
     if (two_way()) fluid_.initialise_fluid_fraction(coupling_->fluid_fraction());
     coupling_->sample(fluid_, solids, Vec3{});  // eps_i for the first series row

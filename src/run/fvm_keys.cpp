@@ -43,6 +43,11 @@ void declare_fvm_keys(Schema& schema) {
   schema.string("fvm.velocity_sampling", "cell",
                 "fluid velocity at a particle: cell (of the cell containing it, as the paper) or trilinear")
       .one_of({"cell", "trilinear"});
+  schema.string("fvm.momentum_exchange", "cell_average",
+                "how the fluid takes the solids' drag: cell_average (each face the mean of its cells' -F_D sources, "
+                "the paper's) or drag_share (the drag share F_D / eps_i the solids felt, times eps_f on the face: "
+                "the fluid's pressure drop then carries exactly what the spheres feel; docs/coupling.md)")
+      .one_of({"cell_average", "drag_share"});
   schema.vec3("fvm.initial_velocity", Vec3{}, "uniform initial velocity, m/s");
   schema.vec3("fvm.mean_pressure_gradient", Vec3{},
               "mean pressure gradient G of a periodic box, Pa/m, which a periodic pressure cannot carry: the fluid "

@@ -67,6 +67,7 @@ fvm::FvmSettings fvm_settings_from_config(const Config& config) {
   // fvm.mean_pressure_gradient G: -eps G per volume on the fluid, an acceleration -G / rho_f added to g.
   s.gravity = config.vec3("fluid.gravity") - config.vec3("fvm.mean_pressure_gradient") / s.density;
   s.courant = config.real("fvm.courant");
+  s.drag_share_source = config.string("fvm.momentum_exchange") == "drag_share";
   if (config.real("fvm.max_dt") > 0.0) s.max_dt = config.real("fvm.max_dt");
   s.convection = fvm::convection_scheme_from_name(config.string("fvm.convection"));
   s.pressure_solver = config.string("fvm.pressure_solver");

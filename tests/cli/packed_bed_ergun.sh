@@ -2,8 +2,8 @@
 # The Ergun test, reduced: cases/beds/packed_bed_ergun.toml in a column of
 # 12 mm x 12 mm (2 x 2 cells of 6 mm, three diameters) with 800 glass beads
 # (d = 2 mm, rho_s = 2500 kg/m^3) in water, the bed as tall as the full case's
-# (about 44 mm), settled for 0.8 s and the inlet ramped from 0 to 45 mm/s in
-# 2 s (8 s of CPU). The references are worked out here from published
+# (about 44 mm), settled for 0.8 s, the inlet ramped from 0 to 45 mm/s in
+# 2 s and held 0.8 s (10 s of CPU). The references are worked out here from published
 # formulas, not by the program's drag laws, and the issue's checks are made
 # as it words them where the coarse grid allows (docs/coupling.md,
 # "Fluidised beds: the Ergun test"):
@@ -17,10 +17,18 @@
 #   smears eps over a cell at the bed's top). Checked within 5%: Ergun
 #   integrated over the FVM's own eps along the axis (monitor "axis", 1 mm
 #   apart), the law the coupling applies locally;
-# - fluidised: the plateau (the last tenth of the ramp) within 3% of the
-#   bed's buoyant weight per area, N (rho_s - rho_f) (pi d^3 / 6) g / A
-#   (the smoothed mapping folds at the DEM-only plate, so the bottom layer
-#   feels its own eps and lifts with the rest);
+# - fluidised: the plateau (the bed held at 45 mm/s, from 0.4 s after the
+#   ramp: steady, as experiments measure it; while it lifts the bed rises as
+#   a plug that the side walls hold back) within 3% of the bed's buoyant
+#   weight per area, N (rho_s - rho_f) (pi d^3 / 6) g / A (the smoothed
+#   mapping folds at the DEM-only plate, so the bottom layer feels its own
+#   eps and lifts with the rest);
+# - the held bed's force balance: the fluid's force on the spheres beyond
+#   their buoyancy N rho_f (pi d^3 / 6) g (series fluid_force_z), the
+#   plate's and the side walls' loads (monitors plate, side_walls) sum to the
+#   buoyant weight within 0.5%, and the fluid's own pressure drop times A
+#   equals that drag share within 1% (fvm.momentum_exchange = "drag_share";
+#   the cell average gave -6.6%);
 # - U_mf, where the measured dp first reaches the plateau, within 10% of the
 #   crossing of Ergun's line at the bed's measured eps (from its height) and
 #   the buoyant weight per area.
@@ -34,7 +42,7 @@ trap 'rm -rf "$work"' EXIT
 python3 - "$source_dir/cases/beds/packed_bed_ergun.toml" "$work/reduced.toml" <<'PY'
 import sys
 s = open(sys.argv[1]).read()
-for old, new in [("end_time = 3.9", "end_time = 2.9"),
+for old, new in [("end_time = 4.6", "end_time = 3.6"),
                  ("[0.6, 0.0, 0.0, 0.0], [3.6, 0.0, 0.0, 0.045]", "[0.8, 0.0, 0.0, 0.0], [2.8, 0.0, 0.0, 0.045]"),  # settled by 0.7 s,
                  ("hi = [0.03, 0.03, 0.15]", "hi = [0.012, 0.012, 0.15]"),
                  ("hi = [0.03, 0.03, 0.095]", "hi = [0.012, 0.012, 0.095]"),
@@ -55,7 +63,7 @@ import csv, math, sys
 run = sys.argv[1]
 rho_f, mu, g, d, rho_s = 1000.0, 1.0e-3, 9.81, 2.0e-3, 2500.0
 n, area, level1, level2, plate = 800, 0.012 * 0.012, 0.003, 0.105, 0.006
-t_ramp, t_end, u_end = 0.8, 2.8, 0.045
+t_ramp, t_end, u_end, t_held = 0.8, 2.8, 0.045, 3.2
 def rows(name):
     return list(csv.DictReader(open(f"{run}/monitors/{name}.csv")))
 dp, eps, axis, bottom, bed = rows("dp"), rows("eps"), rows("axis"), rows("bottom"), rows("bed")
@@ -99,9 +107,9 @@ local = [s[1] / (ergun_local(s[0], s[3]) + acceleration(s[3])) - 1 for s in fixe
 worst = max(local, key=abs)
 check(f"fixed bed: dp against Ergun at the FVM's local eps (+ the fluid's acceleration), worst {worst * 100:+.2f}% over {len(fixed)} rows (5%)",
       abs(worst) < 0.05)
-# the plateau: the last tenth of the ramp
-plateau_rows = [s for s in series if s[0] > 0.9 * u_end]
-plateau = sum(s[1] for s in plateau_rows) / len(plateau_rows)
+# the plateau: the bed held at u_end, from t_held
+plateau_rows = [float(a["dp"]) - head for a in dp if float(a["t"]) >= t_held - 1e-9]
+plateau = sum(plateau_rows) / len(plateau_rows)
 check(f"plateau {plateau:.2f} Pa against the bed's buoyant weight per area {weight:.2f} Pa: "
       f"{(plateau / weight - 1) * 100:+.2f}% (3%; {resting} spheres left on the plate)", abs(plateau / weight - 1) < 0.03)
 # U_mf: where the measured dp first reaches the plateau; Ergun at the bed's eps meets the weight
@@ -114,5 +122,20 @@ for _ in range(100):
 u_cross = lo
 check(f"U_mf {u_mf * 1e3:.3f} mm/s against the crossing of Ergun at the bed's eps and the buoyant weight "
       f"{u_cross * 1e3:.3f} mm/s: {(u_mf / u_cross - 1) * 100:+.2f}% (10%)", abs(u_mf / u_cross - 1) < 0.10)
+# the held bed's force balance, N (z up): drag share + plate + side walls = buoyant weight
+def held(name, column, sign=1.0):
+    rs = [sign * float(r[column]) for r in rows(name) if float(r["t"]) >= t_held - 1e-9]
+    return sum(rs) / len(rs)
+series_rows = list(csv.DictReader(open(f"{run}/series.csv")))
+fluid = [float(r["fluid_force_z"]) for r in series_rows if float(r["t"]) >= t_held - 1e-9]
+drag_share = sum(fluid) / len(fluid) - n * v_sphere * rho_f * g
+plate_load, wall_load = held("plate", "fz", -1.0), held("side_walls", "fz", -1.0)
+weight_n = weight * area
+total = drag_share + plate_load + wall_load
+check(f"force balance: drag share {drag_share:.5f} N + plate {plate_load:.5f} N + side walls {wall_load:.5f} N = "
+      f"{total:.5f} N against the buoyant weight {weight_n:.5f} N: {(total / weight_n - 1) * 100:+.3f}% (0.5%)",
+      abs(total / weight_n - 1) < 0.005)
+check(f"the fluid's pressure drop {plateau * area:.5f} N against the drag share the spheres feel {drag_share:.5f} N: "
+      f"{(plateau * area / drag_share - 1) * 100:+.2f}% (1%)", abs(plateau * area / drag_share - 1) < 0.01)
 sys.exit(0 if ok else 1)
 PY
