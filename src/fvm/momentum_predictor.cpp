@@ -65,8 +65,8 @@ void FvmSolver::assemble_momentum(int a, double dt) {
         const std::size_t L = q - sa, R = q;
         const double eps_f = 0.5 * (eps[L] + eps[R]);
         const double eps_f_old = 0.5 * (eps_old[L] + eps_old[R]);
-        const double source_scale = settings_.drag_share_source ? eps_f : 1.0;  // fvm_solver.hpp
-        const double K_f = source_scale * 0.5 * (K[L] + K[R]);
+        const bool drag_share = settings_.drag_share_source;  // fvm_solver.hpp: eps_f [S_f - K'_f (u - u^n)]
+        const double K_f = drag_share ? eps_f * 0.5 * (K[L] + K[R]) : 0.5 * (K[L] + K[R]);
         double diag = V * (rho * eps_f / dt + K_f);
         double convection = 0.0;
         double boundary_rhs = 0.0;
@@ -169,7 +169,7 @@ void FvmSolver::assemble_momentum(int a, double dt) {
           }
         }
         const double grad_p = (p[R] - p[L]) / ha;
-        const double S_f = source_scale * 0.5 * (S[L] + S[R]) + (settings_.drag_share_source ? K_f * u[q] : 0.0);
+        const double S_f = drag_share ? eps_f * 0.5 * (S[L] + S[R]) + K_f * u[q] : 0.5 * (S[L] + S[R]);
         rhs[c] = V * (rho * eps_f_old * u[q] / dt - rho * convection + eps_f * (rho * g - grad_p) + S_f +
                       viscous_transpose) +
                  boundary_rhs;

@@ -46,7 +46,7 @@ void FvmSolver::project(double dt) {
             if (skip) continue;
             const std::size_t q = grid_.at(i, j, k);
             const double eps_f = 0.5 * (eps[q - s] + eps[q]);
-            const double K_f = (settings_.drag_share_source ? eps_f : 1.0) * 0.5 * (K[q - s] + K[q]);
+            const double K_f = settings_.drag_share_source ? eps_f * 0.5 * (K[q - s] + K[q]) : 0.5 * (K[q - s] + K[q]);
             double value = eps_f / (1.0 + dt * K_f / (rho * eps_f));
             if (!periodic[a] && (pos[a] == 0 || pos[a] == n[a])) {
               const FaceKind kind = grid_.face(a, pos[a] == 0 ? 0 : 1).kind;
