@@ -26,8 +26,19 @@ reference=$(digest "$work/straight")
 [ -n "$reference" ] || { echo "FAIL: no digest in the straight run's summary"; exit 1; }
 echo "straight run: ${wall_ms} ms, digest $reference"
 
-# A moment between 5% and 90% of the straight run's wall time, in seconds.
-random_delay() { awk -v w="$wall_ms" -v r="$RANDOM" 'BEGIN{printf "%.3f", w * (0.05 + 0.85 * r / 32767) / 1000}'; }
+# A moment between lo and hi times the straight run's wall time, in seconds.
+random_delay() {  # lo hi
+  awk -v w="$wall_ms" -v r="$RANDOM" -v lo="$1" -v hi="$2" 'BEGIN{printf "%.3f", w * (lo + (hi - lo) * r / 32767) / 1000}'
+}
+
+# Waits (up to 60 s) until the run has written its start checkpoint, so it is in
+# its loop, or has ended. The load of a shared machine changes a run's speed
+# from one run to the next; timing the signals from here, at most half the
+# straight run's time later, keeps them inside the run.
+wait_for_start() {  # run folder, pid
+  local n=0
+  while [ ! -f "$1/checkpoint.bin" ] && kill -0 "$2" 2>/dev/null && [ $n -lt 6000 ]; do sleep 0.01; n=$((n+1)); done
+}
 
 restart_matches() {  # run folder, label
   local from=$1 label=$2
@@ -47,19 +58,20 @@ for i in 1 2 3 4 5 6; do
   run="$work/sig$i"
   "$laden" run "$case_file" --out "$run" "${common[@]}" > "$run.log" 2>&1 &
   pid=$!
-  delay=$(random_delay)
+  wait_for_start "$run" $pid
+  delay=$(random_delay 0 0.5)
   sleep "$delay"
   kill -s $sig $pid 2>/dev/null
   wait $pid
   rc=$?
-  if [ $rc -eq 0 ]; then echo "note sig$i: the run had ended before SIG$sig at ${delay} s"; continue; fi
+  if [ $rc -eq 0 ]; then echo "note sig$i: the run had ended before SIG$sig, ${delay} s after the start checkpoint"; continue; fi
   interrupted=$((interrupted+1))
   if [ $rc -ne $expected ] || [ "$(status "$run")" != "interrupted" ]; then
     echo "FAIL sig$i: SIG$sig at ${delay} s gave exit $rc and status '$(status "$run")', expected $expected and interrupted"
     failures=$((failures+1)); continue
   fi
   grep -q "continue with --restart" "$run.log" || { echo "FAIL sig$i: the log does not say how to continue"; failures=$((failures+1)); }
-  restart_matches "$run" "sig$i" && echo "ok   sig$i: SIG$sig at ${delay} s, exit $rc, the restart ends in $reference"
+  restart_matches "$run" "sig$i" && echo "ok   sig$i: SIG$sig ${delay} s after the start checkpoint, exit $rc, the restart ends in $reference"
 done
 [ $interrupted -ge 3 ] || { echo "FAIL: only $interrupted of 6 runs were still running when signalled"; failures=$((failures+1)); }
 
@@ -68,7 +80,7 @@ for i in $(seq 1 20); do
   run="$work/kill$i"
   "$laden" run "$case_file" --out "$run" "${common[@]}" > "$run.log" 2>&1 &
   pid=$!
-  sleep "$(random_delay)"
+  sleep "$(random_delay 0.05 0.7)"  # from the launch: some land in the set-up and the first writes
   kill -s KILL $pid 2>/dev/null
   wait $pid 2>/dev/null
   rc=$?
