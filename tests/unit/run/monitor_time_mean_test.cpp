@@ -20,6 +20,19 @@ std::filesystem::path fresh_file(const std::string& name) {
   return dir / name;
 }
 
+// Writes the mean into a checkpoint file and opens it at the mean's section.
+io::CheckpointReader saved_and_reopened(const std::filesystem::path& file, const MonitorTimeMean& saved) {
+  {
+    io::CheckpointWriter w(file, "x\n");
+    w.tag("mean");
+    saved.save(w);
+    w.commit();
+  }
+  io::CheckpointReader r(file);
+  r.tag("mean");
+  return r;
+}
+
 TEST(MonitorTimeMean, TrapezoidalMeanOfALinearSignal) {
   // f(t) = 2 t over t in [1, 3]: mean = (2 + 6) / 2 = 4 (worked by hand).
   MonitorTimeMean mean(1, 1.0);
@@ -33,14 +46,7 @@ TEST(MonitorTimeMean, ReadsBackWhatItSaved) {
   MonitorTimeMean saved(2, 0.0);
   saved.add(0.0, {1.0, 3.0});
   saved.add(2.0, {3.0, 3.0});
-  {
-    io::CheckpointWriter w(file, "x\n");
-    w.tag("mean");
-    saved.save(w);
-    w.commit();
-  }
-  io::CheckpointReader r(file);
-  r.tag("mean");
+  io::CheckpointReader r = saved_and_reopened(file, saved);
   MonitorTimeMean loaded(2, 0.0);
   loaded.load(r);
   EXPECT_EQ(loaded.means(), saved.means());
@@ -50,14 +56,7 @@ TEST(MonitorTimeMean, ACheckpointOfOtherColumnsIsRefused) {
   const auto file = fresh_file("other.bin");
   MonitorTimeMean saved(3, 0.0);
   saved.add(0.0, {1.0, 2.0, 3.0});
-  {
-    io::CheckpointWriter w(file, "x\n");
-    w.tag("mean");
-    saved.save(w);
-    w.commit();
-  }
-  io::CheckpointReader r(file);
-  r.tag("mean");
+  io::CheckpointReader r = saved_and_reopened(file, saved);
   MonitorTimeMean loaded(2, 0.0);
   EXPECT_THROW(loaded.load(r), InputError);
 }
