@@ -48,12 +48,12 @@ std::vector<Vec3> pack_lattice(const PackingInput& input, const Domain& domain, 
     Vec3 x = positions[a];
     for (int axis = 0; axis < domain.dimension; ++axis)
       x[axis] += settings.jitter * input.spacing * unit_offset(a, axis);
-    const double rho = rho0 * std::pow(input.spacing / input.points[a].spacing, domain.dimension);
+    const double rho = sph::lattice_density(rho0, input.spacing, input.points[a], domain.dimension);
     fluid.add(domain.wrap(x), Vec3{}, rho, rho * input.points[a].cell_volume);
   }
   sph::WcsphSolver solver(p, *input.kernel, domain, input.walls, std::move(fluid));
   solver.initialize();
-  for (int step = 0; step < settings.steps; ++step) {
+  for (std::int64_t step = 0; step < settings.steps; ++step) {
     const double dt = solver.stable_time_step();
     solver.advance(dt);
     solver.scale_velocities(1.0 / (1.0 + settings.damping_rate * dt));

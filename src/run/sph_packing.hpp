@@ -23,6 +23,7 @@
 // the densities (hydrostatic or uniform) at the packed positions and the
 // case starts at rest from there.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "domain.hpp"
@@ -32,7 +33,7 @@
 namespace laden::run {
 
 struct PackingSettings {
-  int steps = 0;               // 0: no packing, the lattice as generated
+  std::int64_t steps = 0;      // 0: no packing, the lattice as generated
   double jitter = 0.05;        // amplitude of the start offset, in units of dx
   double pressure = 0.3;       // uniform background pressure, in units of rho0 c^2
   double damping_rate = 200.0; // velocity damping u *= 1/(1 + rate dt), 1/s

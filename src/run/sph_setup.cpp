@@ -121,18 +121,22 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
   const double top = fluid_top(boxes, up, dim);
 
   PackingSettings packing;
-  packing.steps = static_cast<int>(config.integer("sph.packing.steps"));
+  packing.steps = config.integer("sph.packing.steps");
   packing.jitter = config.real("sph.packing.jitter");
   packing.pressure = config.real("sph.packing.pressure");
   packing.damping_rate = config.real("sph.packing.damping_rate");
-  PackingInput input{p, &c.kernel, c.walls, points, c.spacing, c.reference_density};
-  if (g > 0.0) add_packing_lid(input.walls, up, top);
-  const std::vector<Vec3> positions = pack_lattice(input, domain, packing);
+  std::vector<Vec3> positions;
+  if (packing.steps > 0) {
+    PackingInput input{p, &c.kernel, c.walls, points, c.spacing, c.reference_density};
+    if (g > 0.0) add_packing_lid(input.walls, up, top);
+    positions = pack_lattice(input, domain, packing);
+  } else {
+    for (const auto& pt : points) positions.push_back(pt.position);
+  }
 
   for (std::size_t k = 0; k < points.size(); ++k) {
     const auto& pt = points[k];
-    // Superficial density of a box of spacing s: rho0 (dx/s)^D (lattice.hpp).
-    double rho = c.reference_density * std::pow(c.spacing / pt.spacing, dim);
+    double rho = sph::lattice_density(c.reference_density, c.spacing, pt, dim);
     if (hydrostatic && g > 0.0) {
       const double depth = std::max(0.0, top - dot(up, positions[k]));
       rho *= p.rates.eos.density_at(p.rates.eos.background_pressure + c.reference_density * g * depth) /

@@ -6,6 +6,7 @@
 // overlap, the later box wins. A point the predicate rejects (inside an
 // obstacle) is left out.
 #pragma once
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct LatticePoint {
   double cell_volume;  // product of the actual cell sides (area in 2D)
   double spacing;      // the box's nominal spacing s
 };
+
+// Superficial density of a point of a box of spacing s in a fluid of spacing
+// dx: rho0 (dx / s)^D (the porous block's lower density inside the block).
+inline double lattice_density(double reference_density, double dx, const LatticePoint& point, int dimension) {
+  return reference_density * std::pow(dx / point.spacing, dimension);
+}
 
 std::vector<LatticePoint> fill_lattice(const std::vector<FillBox>& boxes, int dimension,
                                        const std::function<bool(const Vec3&)>& keep);

@@ -85,7 +85,7 @@ std::optional<std::string> fast_flow_warning(const FluidParticles& p, double tim
   }
   if (!(fastest > limits.warn_speed_ratio * c)) return std::nullopt;
   const double ratio = fastest / c;
-  return fmt::format("t = {:.9g} s: max |u| / c = {:.3g} ({:.4g} m/s, {}) passed {} (sph.guard.warn_speed_ratio): "
+  return fmt::format("t = {:.9g} s: max |u| / c = {:#.4g} ({:.4g} m/s, {}) passed {} (sph.guard.warn_speed_ratio): "
                      "density errors grow as (u/c)^2 = {:.2g}; set sph.sound_speed to at least {:.4g} m/s "
                      "(now {:.4g})",
                      time, ratio, fastest, where(p, at, domain, walls), limits.warn_speed_ratio, ratio * ratio,
