@@ -50,6 +50,8 @@ if(LADEN_GENERIC_LANES)
 endif()
 
 find_package(OpenMP REQUIRED)
+# Debian's OpenMPI (libopenmpi-dev): one build runs on one rank or, under mpirun, on many.
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

@@ -1,7 +1,8 @@
 # One static library per module; each globs its own folder so modules can grow
 # without touching this file. Dependencies follow the table "Modules and who may
 # know whom" in docs/architecture.md:
-# core <- spatial <- {dem, sph, fvm} <- coupling <- run <- app; io is used by run.
+# core <- spatial <- {dem, sph, fvm} <- coupling <- run <- app; io is used by run;
+# parallel (MPI ranks) sits on core and serves dem.
 # A module's include path is its own folder only; a dependant gets it through
 # the PUBLIC link below, so a module sees the headers of the modules it may
 # know and no others (tests/module_walls.py checks every include against the
@@ -41,7 +42,8 @@ target_link_libraries(laden_core PRIVATE tomlplusplus::tomlplusplus)
 laden_module(spatial DEPS laden_core)
 laden_module(io DEPS laden_core nlohmann_json::nlohmann_json)
 target_link_libraries(laden_io PRIVATE ZLIB::ZLIB)  # the binary_zlib VTK frames
-laden_module(dem DEPS laden_spatial)
+laden_module(parallel DEPS laden_core MPI::MPI_CXX)
+laden_module(dem DEPS laden_spatial laden_parallel)
 laden_module(sph DEPS laden_spatial)
 laden_module(fvm DEPS laden_spatial Eigen3::Eigen)
 laden_module(coupling DEPS laden_dem laden_sph laden_fvm)

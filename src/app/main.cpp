@@ -9,6 +9,8 @@
 #include "case_commands.hpp"
 #include "data_folder.hpp"
 #include "errors.hpp"
+#include "communicator.hpp"
+#include "mpi_session.hpp"
 #include "program.hpp"
 
 namespace fs = std::filesystem;
@@ -52,6 +54,9 @@ void print_keys() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MPI when started by mpirun (mpi_session.hpp); a plain start stays one rank.
+  const parallel::MpiSession mpi(argc, argv);
+  const bool speaks = parallel::Communicator::world().rank() == 0;  // one message per run, not per rank
   CLI::App cli{"laden: unresolved particle-laden flow, DEM coupled to SPH or FVM"};
   cli.set_version_flag("--version", std::string("laden ") + LADEN_VERSION);
   cli.require_subcommand(0, 1);
@@ -117,14 +122,16 @@ int main(int argc, char** argv) {
     }
     std::cout << main_help;
     return exit_code::ok;
-  } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+  } catch (const InputError& e) {  // found the same way by every rank
+    if (speaks) std::cerr << "error: " << e.what() << '\n';
     return exit_code::bad_input;
   } catch (const NumericalError& e) {
-    std::cerr << "numerical failure: " << e.what() << '\n';
+    if (speaks) std::cerr << "numerical failure: " << e.what() << '\n';
     return exit_code::numerical_failure;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << '\n';
+    // Perhaps on this rank alone: the others would wait for it for ever.
+    if (parallel::Communicator::world().distributed()) parallel::MpiSession::abort(exit_code::internal);
     return exit_code::internal;
   }
 }

@@ -35,8 +35,15 @@ double cell_size(const Domain& domain, double cutoff, std::size_t spheres) {
 
 }  // namespace
 
-void ContactPairList::rebuild(ParticleStore& p, bool sort) {
+void ContactPairList::rebuild(ParticleStore& p, bool sort) { build_pairs(p, sort, nullptr); }
+
+void ContactPairList::rebuild_distributed(ParticleStore& p, const ContactRecords& carry) {
+  build_pairs(p, false, &carry);
+}
+
+void ContactPairList::build_pairs(ParticleStore& p, bool sort, const ContactRecords* carry) {
   const std::size_t n = p.size();
+  const std::size_t rows_with_pairs = carry ? p.owned() : n;  // halo-halo pairs belong to other ranks
   double max_radius = 0.0;
   for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
   const double cutoff = std::max(2.0 * max_radius + skin_, 1e-300);
@@ -64,7 +71,7 @@ void ContactPairList::rebuild(ParticleStore& p, bool sort) {
   std::swap(old_rolling_history_, rolling_history_);
   // Spheres appended since (pouring) have no history; the others keep their old indices.
   const std::size_t old_n = old_start_.empty() ? 0 : old_start_.size() - 1;
-  const bool had_list = old_n > 0 && old_n <= n;
+  const bool had_list = !carry && old_n > 0 && old_n <= n;
 
   // Two passes over the cell list, in the new order: count, then fill.
   const auto ns = static_cast<std::ptrdiff_t>(n);
@@ -85,7 +92,7 @@ void ContactPairList::rebuild(ParticleStore& p, bool sort) {
   for_chunks(ns, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
     for (std::ptrdiff_t is = begin; is < end; ++is) {
       std::uint32_t c = 0;
-      visit_pairs(static_cast<std::uint32_t>(is), [&](std::uint32_t) { ++c; });
+      if (static_cast<std::size_t>(is) < rows_with_pairs) visit_pairs(static_cast<std::uint32_t>(is), [&](std::uint32_t) { ++c; });
       counts_[is + 1] = c;
     }
   });
@@ -104,8 +111,20 @@ void ContactPairList::rebuild(ParticleStore& p, bool sort) {
   for (std::ptrdiff_t is = begin; is < end; ++is) {
     const auto i = static_cast<std::uint32_t>(is);
     std::uint32_t k = start_[i];
+    if (i >= rows_with_pairs) continue;
     visit_pairs(i, [&](std::uint32_t j) { partner_[k++] = j; });
     std::sort(partner_.begin() + start_[i], partner_.begin() + start_[i + 1]);
+    if (carry) {  // by id (no sort: the indices are the store's)
+      for (std::uint32_t m = start_[i]; m < start_[i + 1]; ++m) {
+        const std::int64_t a = p.id[i], b = p.id[partner_[m]];
+        const PairRecord* r = carry->find(std::min(a, b), std::max(a, b));
+        if (!r) continue;
+        history_[m] = a < b ? r->history : -r->history;
+        touching_[m] = r->history == Vec3{} ? 0 : 1;
+        if (keep_rolling_) rolling_history_[m] = a < b ? r->rolling : -r->rolling;
+      }
+      continue;
+    }
     if (!had_list) continue;
     // Carry the tangential histories over: the pair was stored under the smaller old index.
     for (std::uint32_t m = start_[i]; m < start_[i + 1]; ++m) {
@@ -124,11 +143,11 @@ void ContactPairList::rebuild(ParticleStore& p, bool sort) {
     }
   }
   });
-  build_wall_candidates(p);
+  build_wall_candidates(p, carry);
   if (new_to_old_.size() == n && sort && p.owned() == n) p.permute(new_to_old_);
   travelled_ = 0.0;
   build_reverse(n);
-  build_derived();
+  build_derived(p.id);
   ++rebuilds_;
 }
 
@@ -182,28 +201,85 @@ void ContactPairList::require_consistent_shape() const {
     fail("rolling histories of another length than the contacts");
 }
 
-void ContactPairList::build_derived() {
+void ContactPairList::build_derived(std::span<const std::int64_t> ids) {
   const std::size_t n = start_.empty() ? 0 : start_.size() - 1;
-  if (reverse_start_.size() != n + 1 || wall_start_.size() != n + 1) return;  // no list yet
+  if (reverse_start_.size() != n + 1 || wall_start_.size() != n + 1 || ids.size() < n) return;  // no list yet
   pair_owner_.resize(partner_.size());
   wall_owner_.resize(wall_index_.size());
   contact_start_.resize(n + 1);
   contact_code_.resize(2 * partner_.size());
   contact_start_[0] = 0;
   std::uint32_t r = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) pair_owner_[k] = i;
   for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      pair_owner_[k] = i;
-      contact_code_[r++] = 2 * k;
+    auto& order = order_scratch_;
+    order.clear();
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) order.emplace_back(ids[partner_[k]], 2 * k);
+    for (std::uint32_t q = reverse_start_[i]; q < reverse_start_[i + 1]; ++q) {
+      const std::uint32_t k = reverse_pair_[q];
+      if (pair_owner_[k] < n) order.emplace_back(ids[pair_owner_[k]], 2 * k + 1);
     }
-    for (std::uint32_t q = reverse_start_[i]; q < reverse_start_[i + 1]; ++q) contact_code_[r++] = 2 * reverse_pair_[q] + 1;
+    std::sort(order.begin(), order.end());
+    for (const auto& entry : order) contact_code_[r++] = entry.second;
     contact_start_[i + 1] = r;
     for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c) wall_owner_[c] = i;
   }
 }
 
+ContactRecords ContactPairList::records(const ParticleStore& p) const {
+  ContactRecords out;
+  const std::size_t n = start_.empty() ? 0 : start_.size() - 1;
+  if (n > p.size()) return out;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const bool rolling = keep_rolling_ && rolling_history_[k] != Vec3{};
+      if (history_[k] == Vec3{} && !rolling) continue;
+      const std::int64_t a = p.id[i], b = p.id[partner_[k]];
+      const Vec3 h = a < b ? history_[k] : -history_[k];
+      const Vec3 s = keep_rolling_ ? (a < b ? rolling_history_[k] : -rolling_history_[k]) : Vec3{};
+      out.pairs.push_back({std::min(a, b), std::max(a, b), h, s});
+    }
+    if (i >= p.owned()) continue;
+    for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c) {
+      const Vec3 s = keep_rolling_ ? wall_rolling_history_[c] : Vec3{};
+      if (wall_history_[c] == Vec3{} && s == Vec3{}) continue;
+      out.walls.push_back({p.id[i], wall_index_[c], wall_history_[c], s});
+    }
+  }
+  out.sort_unique();
+  return out;
+}
+
+void ContactRecords::sort_unique() {
+  const auto pair_key = [](const PairRecord& r) { return std::pair(r.low, r.high); };
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) { return pair_key(a) < pair_key(b); });
+  pairs.erase(std::unique(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) { return pair_key(a) == pair_key(b); }),
+              pairs.end());
+  const auto wall_key = [](const WallRecord& r) { return std::pair(r.sphere, r.wall); };
+  std::stable_sort(walls.begin(), walls.end(), [&](const auto& a, const auto& b) { return wall_key(a) < wall_key(b); });
+  walls.erase(std::unique(walls.begin(), walls.end(), [&](const auto& a, const auto& b) { return wall_key(a) == wall_key(b); }),
+              walls.end());
+}
+
+const PairRecord* ContactRecords::find(std::int64_t low, std::int64_t high) const {
+  const auto it = std::lower_bound(pairs.begin(), pairs.end(), std::pair(low, high),
+                                   [](const PairRecord& r, const std::pair<std::int64_t, std::int64_t>& key) {
+                                     return std::pair(r.low, r.high) < key;
+                                   });
+  return it != pairs.end() && it->low == low && it->high == high ? &*it : nullptr;
+}
+
+const WallRecord* ContactRecords::find_wall(std::int64_t sphere, std::uint32_t wall) const {
+  const auto it = std::lower_bound(walls.begin(), walls.end(), std::pair(sphere, wall),
+                                   [](const WallRecord& r, const std::pair<std::int64_t, std::uint32_t>& key) {
+                                     return std::pair(r.sphere, r.wall) < key;
+                                   });
+  return it != walls.end() && it->sphere == sphere && it->wall == wall ? &*it : nullptr;
+}
+
 // Runs before the store is permuted: reads particle oi = new_to_old[i].
-void ContactPairList::build_wall_candidates(const ParticleStore& p) {
+void ContactPairList::build_wall_candidates(const ParticleStore& p, const ContactRecords* carry) {
   const std::size_t n = new_to_old_.size();
   std::swap(old_wall_start_, wall_start_);
   std::swap(old_wall_index_, wall_index_);
@@ -211,7 +287,8 @@ void ContactPairList::build_wall_candidates(const ParticleStore& p) {
   std::swap(old_wall_rolling_history_, wall_rolling_history_);
   const bool had_rolling = keep_rolling_ && old_wall_rolling_history_.size() == old_wall_history_.size();
   const std::size_t old_n = old_wall_start_.empty() ? 0 : old_wall_start_.size() - 1;
-  const bool had_list = old_n > 0 && old_n <= n;  // spheres appended since (pouring) have no history
+  const bool had_list = !carry && old_n > 0 && old_n <= n;  // spheres appended since (pouring) have no history
+  const std::size_t rows_with_walls = carry ? p.owned() : n;
   wall_start_.assign(n + 1, 0);
   wall_index_.clear();
   wall_history_.clear();
@@ -219,10 +296,12 @@ void ContactPairList::build_wall_candidates(const ParticleStore& p) {
   const auto& walls = domain_.walls;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t oi = new_to_old_[i];
-    if (!p.fixed[oi])
+    if (!p.fixed[oi] && i < rows_with_walls)
       for (std::uint32_t w = 0; w < walls.size(); ++w) {
         if (walls[w].signed_distance(p.position[oi]) >= p.radius[oi] + skin_) continue;
         Vec3 h, spring;
+        if (carry)
+          if (const WallRecord* r = carry->find_wall(p.id[oi], w)) h = r->history, spring = r->rolling;
         if (had_list && oi < old_n)
           for (std::uint32_t c = old_wall_start_[oi]; c < old_wall_start_[oi + 1]; ++c)
             if (old_wall_index_[c] == w) {

@@ -19,6 +19,29 @@
 
 namespace laden::dem {
 
+// The tangential (and "epsd" rolling) histories of the contacts, keyed by the
+// spheres' ids instead of their indices: what a decomposed run carries over a
+// rebuild, when spheres change rank and halo copies change index. Pair
+// histories are oriented from the lower id to the higher. Only non-zero
+// histories are kept (a zero one is what a new contact starts from).
+struct PairRecord {
+  std::int64_t low = 0, high = 0;
+  Vec3 history, rolling;
+};
+struct WallRecord {
+  std::int64_t sphere = 0;
+  std::uint32_t wall = 0;
+  Vec3 history, rolling;
+};
+struct ContactRecords {
+  std::vector<PairRecord> pairs;
+  std::vector<WallRecord> walls;
+  // Sorted by key, one record per key (copies from two ranks are equal).
+  void sort_unique();
+  const PairRecord* find(std::int64_t low, std::int64_t high) const;
+  const WallRecord* find_wall(std::int64_t sphere, std::uint32_t wall) const;
+};
+
 class ContactPairList {
  public:
   ContactPairList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
@@ -28,6 +51,13 @@ class ContactPairList {
   // the permutation (identity otherwise). Throws InputError when a periodic
   // axis is shorter than two cutoffs.
   void rebuild(ParticleStore& particles, bool sort);
+  // The same for a decomposed run: the store holds owned spheres and halo
+  // copies; pairs are those with an owned first partner (halo-halo pairs
+  // belong to other ranks), and the histories come from `carry` (sorted).
+  void rebuild_distributed(ParticleStore& particles, const ContactRecords& carry);
+  // The non-zero histories of the current list by id (pairs whose lower-index
+  // partner is owned, walls of owned spheres).
+  ContactRecords records(const ParticleStore& particles) const;
 
   double skin() const { return skin_; }
   std::size_t pair_count() const { return partner_.size(); }
@@ -97,8 +127,12 @@ class ContactPairList {
     v(wall_start_); v(wall_index_); v(wall_history_); v(wall_force_); v(wall_n_cross_ft_); v(wall_touching_);
     if (keep_rolling_) { v(rolling_history_); v(wall_rolling_history_); }
     require_consistent_shape();  // a checkpoint's lists are read in through here
-    build_derived();             // after a restart load
   }
+  // contact_start/code and the owners, from the CSR lists (after a rebuild,
+  // and by the solver after a restart load); each sphere's contacts in the
+  // order of their partners' ids (ids: of every row's sphere), so its force
+  // sums in an order that depends neither on indices nor on who owns whom.
+  void build_derived(std::span<const std::int64_t> ids);
   // InputError naming the first inconsistency of the lists (a restart's
   // checkpoint read in): CSR offsets, partner and wall indices in range, one
   // history entry per candidate; particles: the store's size.
@@ -106,10 +140,10 @@ class ContactPairList {
   void require_consistent_shape() const;  // the same without the sphere count
 
  private:
+  void build_pairs(ParticleStore& p, bool sort, const ContactRecords* carry);
   void build_reverse(std::size_t n);
-  // contact_start/code and the owners, from the CSR lists.
-  void build_derived();
-  void build_wall_candidates(const ParticleStore& p);
+  void build_wall_candidates(const ParticleStore& p, const ContactRecords* carry);
+  std::vector<std::pair<std::int64_t, std::uint32_t>> order_scratch_;
 
   Domain domain_;
   double skin_;

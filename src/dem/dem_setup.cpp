@@ -413,9 +413,11 @@ DemSetup setup_from_config(const Config& config, const Domain& domain) {
   return setup;
 }
 
-std::unique_ptr<DemSolver> make_solver(const Config& config, const Domain& domain) {
+std::unique_ptr<DemSolver> make_solver(const Config& config, const Domain& domain,
+                                       std::optional<Decomposition> decomposition) {
   DemSetup setup = setup_from_config(config, domain);
-  auto solver = std::make_unique<DemSolver>(domain, std::move(setup.model), setup.settings, std::move(setup.particles));
+  auto solver = std::make_unique<DemSolver>(domain, std::move(setup.model), setup.settings, std::move(setup.particles),
+                                            std::move(decomposition));
   if (!setup.pours.empty()) solver->set_inserter(SphereInserter(std::move(setup.pours), domain));
   return solver;
 }

@@ -30,6 +30,7 @@ bool case_has_spheres(const Config& config);
 // Cross-key checks use config.fail (InputError with the key's location).
 DemSetup setup_from_config(const Config& config, const Domain& domain);
 // The solver with its SphereInserter when the case pours.
-std::unique_ptr<DemSolver> make_solver(const Config& config, const Domain& domain);
+std::unique_ptr<DemSolver> make_solver(const Config& config, const Domain& domain,
+                                       std::optional<Decomposition> decomposition = std::nullopt);
 
 }  // namespace laden::dem

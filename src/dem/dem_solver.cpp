@@ -18,7 +18,8 @@
 
 namespace laden::dem {
 
-DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles)
+DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles,
+                     std::optional<Decomposition> decomposition)
     : domain_(domain),
       model_(std::move(model)),
       settings_(settings),
@@ -38,6 +39,16 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
     if (particles_.clump[i] == no_clump) particles_.position[i] = domain_.wrap(particles_.position[i]);
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (!is_finite(particles_.position[i]) || !domain_.inside(particles_.position[i])) fail_position(i);
+  if (decomposition) {
+    check_decomposition(*decomposition);
+    double max_radius = 0.0;
+    for (std::size_t i = 0; i < particles_.owned(); ++i) max_radius = std::max(max_radius, particles_.radius[i]);
+    exchange_.emplace(std::move(*decomposition), 2.0 * max_radius + settings_.skin);
+    const auto& grid = exchange_->decomposition().grid;
+    std::vector<std::uint8_t> mine(particles_.owned());
+    for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(particles_.position[i]) ? 1 : 0;
+    particles_.keep_owned(mine);
+  }
   rebuild_neighbours();
   compute_forces(0.0, 0.0);
   clumps_.gather(particles_);
@@ -68,13 +79,74 @@ ContactExtras DemSolver::contact_extras() {
   return extras;
 }
 
+void DemSolver::check_decomposition(const Decomposition& d) const {
+  const auto& grid = d.grid;
+  if (!clumps_.empty())
+    throw InputError(fmt::format("parallel: a case with rigid clumps ({} of them) runs on one rank; got {} ranks",
+                                 clumps_.count(), grid.ranks()));
+  double max_radius = 0.0;
+  for (std::size_t i = 0; i < particles_.owned(); ++i) max_radius = std::max(max_radius, particles_.radius[i]);
+  const double reach = 2.0 * max_radius + settings_.skin;
+  const auto& n = grid.counts();
+  for (int a = 0; a < 3; ++a) {
+    if (n[a] == 1) continue;
+    // Halo copies come from the next rank only; with two ranks on a periodic
+    // axis both sides are the same rank, so a sphere must not reach both.
+    const double needed = domain_.periodic[a] && n[a] == 2 ? 2.0 * reach : reach;
+    if (grid.width(a) < needed)
+      throw InputError(fmt::format(
+          "parallel.processors = [{}, {}, {}]: the sub-domains are {:.6g} m wide along {}, less than {:.6g} m "
+          "({}the DEM's reach 2 R_max + skin = {:.6g} m); expected at most {} ranks along {}",
+          n[0], n[1], n[2], grid.width(a), "xyz"[a], needed, needed > reach ? "twice " : "", reach,
+          std::max(1, static_cast<int>((domain_.hi[a] - domain_.lo[a]) / needed)), "xyz"[a]));
+  }
+}
+
+template <class Check> void DemSolver::agree_on_failure(Check&& check) const {
+  if (!exchange_) return check();
+  std::string mine;
+  try {
+    check();
+  } catch (const NumericalError& e) {
+    mine = e.what();
+  }
+  const std::string first = exchange_->comm().first_message(mine);
+  if (!first.empty()) throw NumericalError(first);
+}
+
+WallLoads DemSolver::wall_loads() const {
+  WallLoads loads = dem::wall_loads(neighbours_, domain_.walls.size());
+  if (exchange_) {
+    const auto& comm = exchange_->comm();
+    for (Vec3& f : loads.force) f = Vec3{comm.sum(f.x), comm.sum(f.y), comm.sum(f.z)};
+    for (std::size_t& c : loads.contacts) c = comm.sum(std::uint64_t{c});
+  }
+  return loads;
+}
+
+void DemSolver::set_inserter(SphereInserter inserter) {
+  if (exchange_)
+    throw InputError(fmt::format("parallel: pouring ([[solids.insert]] with a rate) runs on one rank; got {} ranks",
+                                 exchange_->decomposition().grid.ranks()));
+  inserter_ = std::move(inserter);
+}
+
 double DemSolver::gravity_factor() const { return gravity_ramp(time_, settings_.t_damp); }
 
 void DemSolver::rebuild_neighbours() {
   const int every = settings_.sort_interval;
   const bool sort = every > 0 && neighbours_.rebuild_count() % static_cast<std::size_t>(every) == 0;
-  neighbours_.rebuild(particles_, sort);
-  if (sort) clumps_.remap(neighbours_.old_to_new());
+  if (exchange_) {
+    // Histories by id from the old list, spheres to their new owners, a new halo.
+    ContactRecords records = neighbours_.records(particles_);
+    particles_.drop_halo();
+    exchange_->migrate(particles_, records);
+    exchange_->build_halo(particles_);
+    neighbours_.rebuild_distributed(particles_, records);
+  } else {
+    neighbours_.rebuild(particles_, sort);
+    if (sort) clumps_.remap(neighbours_.old_to_new());
+  }
   // Normal damping coefficient of each candidate contact, from the effective mass.
   const ParticleStore& p = particles_;
   const auto start = neighbours_.start();
@@ -188,7 +260,7 @@ int DemSolver::advance(double interval) {
   if (inserter_) pour();
   const int n = std::max(1, static_cast<int>(std::ceil(interval / settings_.time_step * (1.0 - 1e-12))));
   const double dt = interval / n;
-  if (clumps_.empty())
+  if (clumps_.empty() && !exchange_)
     advance_free(n, dt, false, 0.0);
   else
     for (int k = 0; k < n; ++k) step(dt);
@@ -197,7 +269,7 @@ int DemSolver::advance(double interval) {
 
 void DemSolver::step(double dt) {
   if (inserter_) pour();
-  if (clumps_.empty())
+  if (clumps_.empty() && !exchange_)
     advance_free(1, dt, false, 0.0);
   else
     advance_step(dt, time_ + dt);
@@ -205,7 +277,7 @@ void DemSolver::step(double dt) {
 
 void DemSolver::step_to(double t) {
   if (inserter_) pour();
-  if (clumps_.empty())
+  if (clumps_.empty() && !exchange_)
     advance_free(1, t - time_, true, t);
   else
     advance_step(t - time_, t);
@@ -228,7 +300,7 @@ void DemSolver::advance_step(double dt, double t_end) {
     double max_speed2 = 0.0;
     int bad = 0;
   };
-  const Moved moved = reduce_chunks(
+  Moved moved = reduce_chunks(
       n, Moved{},
       [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         Moved m;
@@ -252,12 +324,21 @@ void DemSolver::advance_step(double dt, double t_end) {
       [](Moved a, Moved b) { return Moved{std::max(a.max_speed2, b.max_speed2), a.bad | b.bad}; });
   time_ = t_end;
   ++steps_;
+  if (exchange_) {
+    moved.max_speed2 = exchange_->comm().max(moved.max_speed2);
+    moved.bad = exchange_->comm().any(moved.bad != 0) ? 1 : 0;
+  }
   if (moved.bad)
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (!box_.inside(p.position[i])) fail_position(i);
+    agree_on_failure([&] {
+      for (std::size_t i = 0; i < p.owned(); ++i)
+        if (!box_.inside(p.position[i])) fail_position(i);
+    });
 
   neighbours_.add_travel(std::sqrt(moved.max_speed2) * dt);
-  if (neighbours_.needs_rebuild()) rebuild_neighbours();
+  if (neighbours_.needs_rebuild())
+    rebuild_neighbours();
+  else if (exchange_)
+    exchange_->update_halo(p);
 
   compute_forces(dt, half);
   if (!clumps_.empty()) {
@@ -325,9 +406,12 @@ void DemSolver::gather_forces(double half_kick) {
     }
     return bad;
   }, [](int a, int b) { return a | b; });
-  if (flags & 2)
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (contacts_of(i) > max_contacts) fail_contacts(i);
+  const bool too_many = exchange_ ? exchange_->comm().any((flags & 2) != 0) : (flags & 2) != 0;
+  if (too_many)
+    agree_on_failure([&] {
+      for (std::size_t i = 0; i < p.owned(); ++i)
+        if (contacts_of(i) > max_contacts) fail_contacts(i);
+    });
 }
 
 std::size_t DemSolver::contacts_of(std::size_t i) const {
@@ -351,8 +435,9 @@ ContactCounts DemSolver::contact_counts() const {
   for (std::size_t i = 0; i + 1 < start.size(); ++i)
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       if (!neighbours_.touching()[k]) continue;
-      ++counts.pairs;
       const std::uint32_t j = partner[k];
+      if (j >= p.owned() && p.id[j] < p.id[i]) continue;  // a border pair: counted by the rank of the lower id
+      ++counts.pairs;
       const double r = norm(domain_.minimum_image(p.position[i] - p.position[j]));
       const double ratio = (p.radius[i] + p.radius[j] - r) / std::min(p.radius[i], p.radius[j]);
       counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, ratio);
@@ -366,6 +451,12 @@ ContactCounts DemSolver::contact_counts() const {
       const double overlap = p.radius[i] - domain_.walls[wall_index[c]].signed_distance(p.position[i]);
       counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, overlap / p.radius[i]);
     }
+  if (exchange_) {
+    const auto& comm = exchange_->comm();
+    counts.pairs = comm.sum(std::uint64_t{counts.pairs});
+    counts.walls = comm.sum(std::uint64_t{counts.walls});
+    counts.max_overlap_ratio = comm.max(counts.max_overlap_ratio);
+  }
   return counts;
 }
 

@@ -23,6 +23,7 @@
 #include "particle_store.hpp"
 #include "periodic_box.hpp"
 #include "contact_extras.hpp"
+#include "sphere_exchange.hpp"
 #include "sphere_insertion.hpp"
 #include "wall_loads.hpp"
 
@@ -53,7 +54,12 @@ class DemSolver {
   // forces at t = 0. Throws InputError (e.g. a periodic axis too short);
   // std::invalid_argument for settings no case can give (lanes that do not
   // run here: case.simd is checked before).
-  DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles);
+  // With a decomposition (sphere_exchange.hpp) this rank keeps the spheres
+  // in its box and steps with the others; every rank passes the same spheres.
+  // InputError for a rank grid whose boxes are thinner than the reach, or
+  // with clumps (one rank only).
+  DemSolver(const Domain& domain, ContactModel model, SolverSettings settings, ParticleStore particles,
+            std::optional<Decomposition> decomposition = std::nullopt);
 
   // One velocity-Verlet step of dt. Throws NumericalError on NaN, a sphere
   // leaving the domain or too many contacts per sphere.
@@ -80,12 +86,16 @@ class DemSolver {
   void set_ambient_density(double rho) { settings_.ambient_density = rho; }
   // Pouring ([[solids.insert]] with a rate): at the start of every step,
   // step_to and advance, the spheres due are added where they fit.
-  void set_inserter(SphereInserter inserter) { inserter_ = std::move(inserter); }
+  void set_inserter(SphereInserter inserter);
   bool pours() const { return inserter_.has_value(); }
 
+  // Over all ranks (collective in a decomposed run).
   ContactCounts contact_counts() const;
+  // The rank exchange of a decomposed run, nullptr on one rank.
+  const SphereExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
   // What the spheres put on each wall of domain().walls now (wall_loads.hpp).
-  WallLoads wall_loads() const { return dem::wall_loads(neighbours_, domain_.walls.size()); }
+  // Over all ranks (collective in a decomposed run).
+  WallLoads wall_loads() const;
   // Tangential history of sphere i with wall w (zero when not in contact).
   Vec3 wall_history(std::size_t i, std::size_t w) const {
     return neighbours_.wall_history_of(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
@@ -107,6 +117,7 @@ class DemSolver {
     if (inserter_) inserter_->visit_state(v);  // after the rest: a case without pouring keeps its layout
     // The material of each sphere by id grows as spheres are poured.
     if (inserter_ && !model_.materials.empty()) v(model_.materials.sphere_material);
+    neighbours_.build_derived(particles_.id);  // after a restart load
   }
 
  private:
@@ -126,6 +137,10 @@ class DemSolver {
   void gather_forces(double half_kick);
   // Pointers to the Hertz factors and rolling torques the pair kernel uses.
   ContactExtras contact_extras();
+  // Runs a local check that may throw NumericalError; in a decomposed run
+  // every rank then throws the lowest failing rank's message.
+  template <class Check> void agree_on_failure(Check&& check) const;
+  void check_decomposition(const Decomposition& d) const;
   [[noreturn]] void fail_position(std::size_t i) const;
   [[noreturn]] void fail_velocity(std::size_t i) const;
   [[noreturn]] void fail_contacts(std::size_t i) const;
@@ -144,6 +159,7 @@ class DemSolver {
   std::vector<double> pair_rolling_factors_, wall_rolling_factors_;  // mu_r, I_r per candidate contact
   std::vector<double> wall_mu_;
   std::optional<SphereInserter> inserter_;
+  std::optional<SphereExchange> exchange_;
   bool any_periodic_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

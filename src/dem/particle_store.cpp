@@ -61,6 +61,29 @@ void ParticleStore::permute(std::span<const std::uint32_t> new_to_old) {
   }
 }
 
+void ParticleStore::drop_halo() {
+  visit_sphere_arrays([this](auto& field) { field.resize(owned_); });
+}
+
+void ParticleStore::keep_owned(std::span<const std::uint8_t> keep) {
+  if (keep.size() != owned_) throw std::logic_error("ParticleStore::keep_owned: one flag per owned sphere");
+  drop_halo();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < owned_; ++i) kept += keep[i] != 0;
+  visit_sphere_arrays([&](auto& field) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < owned_; ++i)
+      if (keep[i]) field[k++] = field[i];
+    field.resize(kept);
+  });
+  owned_ = kept;
+}
+
+void ParticleStore::set_owned(std::size_t owned) {
+  if (owned > size()) throw std::logic_error("ParticleStore::set_owned beyond the spheres");
+  owned_ = owned;
+}
+
 std::size_t ParticleStore::index_of(std::int64_t sphere_id) const {
   for (std::size_t i = 0; i < id.size(); ++i)
     if (id[i] == sphere_id) return i;

@@ -1,9 +1,9 @@
 // Structure-of-arrays store of DEM spheres (paper, section "Governing
 // equations of the solid phase"). Index range [0, owned) holds the spheres this
 // process integrates; [owned, size) is reserved for halo copies (periodic
-// images or MPI neighbours), so a domain decomposition can add ghosts without
-// changing the loops. Halos are not used yet: periodic contacts use the
-// minimum image.
+// copies of the spheres of neighbouring ranks, sphere_exchange.hpp), so the
+// loops serve a decomposed run unchanged. Periodic contacts use the minimum
+// image of the raw positions, on one rank and across ranks alike.
 //
 // The solver reorders spheres by cell now and then for memory locality; the
 // stable name of a sphere is its id, not its index.
@@ -60,6 +60,22 @@ struct ParticleStore {
   void permute(std::span<const std::uint32_t> new_to_old);
   // Index of the sphere with this id, or size() when absent. Linear search.
   std::size_t index_of(std::int64_t sphere_id) const;
+
+  // Every per-sphere array, in a fixed order (what a sphere that moves to
+  // another rank takes along; permute, keep and truncate work on them all).
+  template <class Visitor> void visit_sphere_arrays(Visitor&& v) {
+    v(position); v(velocity); v(angular_velocity); v(force); v(torque); v(external_force);
+    v(radius); v(density); v(volume); v(mass); v(moment_of_inertia); v(inverse_mass); v(inverse_moment_of_inertia);
+    v(contact_inverse_mass);
+    v(id); v(fixed); v(clump);
+  }
+  // Drops the halo copies: size() becomes owned().
+  void drop_halo();
+  // Keeps the owned spheres with keep[i] != 0, in their order (no halo then).
+  void keep_owned(std::span<const std::uint8_t> keep);
+  // After spheres were appended to every array (a sphere exchange): the
+  // first `owned` are owned, the rest halo copies.
+  void set_owned(std::size_t owned);
 
   // InputError when the arrays of a checkpoint read in differ in length, or
   // owned() or a clump index is out of range (clumps: the clump count).

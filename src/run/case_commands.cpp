@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -11,6 +13,7 @@
 #include "errors.hpp"
 #include "monitor_set.hpp"
 #include "output_dir.hpp"
+#include "parallel_setup.hpp"
 #include "program.hpp"
 #include "runner.hpp"
 #include "simd_choice.hpp"
@@ -25,6 +28,28 @@ std::string case_name(const Config& config, const fs::path& file) {
   const auto& name = config.string("case.name");
   return name.empty() ? file.stem().string() : name;
 }
+
+// A folder of its own under the system's temporary folder, removed with
+// everything in it when the object goes; nothing when not wanted.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(bool wanted) {
+    if (!wanted) return;
+    std::string pattern = (fs::temp_directory_path() / "laden-rank-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a scratch folder in " + fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    if (!path_.empty()) fs::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 }  // namespace
 
@@ -56,7 +81,17 @@ RunOutcome run_case(const RunRequest& request) {
   const Config config = Config::load(request.input.file, request.input.overrides, schema);
   const Domain domain = domain_from_config(config);
   const std::string name = case_name(config, request.input.file);
-  const fs::path out_path = request.out.empty() ? fs::path("out") / name : request.out;
+  const parallel::Communicator comm = parallel::Communicator::world();
+  const auto decomposition = decomposition_from_config(config, domain);  // InputError before anything is written
+  const fs::path requested = request.out.empty() ? fs::path("out") / name : request.out;
+  // Rank 0 writes the run's files; the others write theirs (the same calls,
+  // no data of their own) into a scratch folder removed at the end.
+  const ScratchFolder scratch(comm.rank() > 0);
+  const fs::path out_path = comm.rank() > 0 ? scratch.path() : requested;
+  if (comm.distributed() && !request.restart.empty())
+    throw InputError(fmt::format("--restart {}: a run over {} ranks cannot restart yet (its checkpoints are not "
+                                 "written); expected a run on one rank",
+                                 request.restart.string(), comm.size()));
   const fs::path& restart = request.restart;
   if (!restart.empty() && !fs::exists(restart))
     throw InputError(fmt::format("--restart {}: no such checkpoint file", restart.string()));
@@ -77,7 +112,9 @@ RunOutcome run_case(const RunRequest& request) {
   run_options.case_name = name;
   run_options.version = request.version;
   run_options.threads = omp_get_max_threads();
-  run_options.quiet = request.quiet;
+  run_options.quiet = request.quiet || comm.rank() > 0;
+  run_options.comm = comm;
+  if (decomposition) run_options.processors = decomposition->grid.counts();
   run_options.interrupts = &interrupts;
   if (!restart.empty()) {
     run_options.restart = restart;
@@ -87,13 +124,17 @@ RunOutcome run_case(const RunRequest& request) {
   }
   std::ofstream(out.file("case.resolved.toml")) << config.resolved_toml();
   const LaneWidths lanes = lane_widths_from_config(config);
+  if (comm.mpi())
+    out.log(fmt::format("{} MPI rank(s) as {} x {} x {}", comm.size(), run_options.processors[0],
+                        run_options.processors[1], run_options.processors[2]),
+            !run_options.quiet);
   out.log(fmt::format("laden {}: case '{}' from {}, {} thread(s), case.simd = {} ({} SPH lanes, {} DEM lanes), "
                       "output in {}",
                       request.version, name, request.input.file.string(), run_options.threads,
                       config.string("case.simd"), lanes.sph, lanes.dem, out_path.string()),
-          !request.quiet);
-  out.log(memory.text(), !request.quiet);
-  return {run_to_end(*simulation, config, out, run_options), out_path};
+          !run_options.quiet);
+  out.log(memory.text(), !run_options.quiet);
+  return {run_to_end(*simulation, config, out, run_options), requested};
 }
 
 }  // namespace laden::run

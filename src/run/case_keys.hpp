@@ -26,6 +26,8 @@ void declare_fvm_keys(Schema& schema);
 // coupling.drag and coupling.* (mode, wall correction, release, kernel, fill)
 // (coupling_keys.cpp).
 void declare_coupling_keys(Schema& schema);
+// parallel.*: the rank grid of an MPI run (parallel_keys.cpp).
+void declare_parallel_keys(Schema& schema);
 // The case analyses: sph.analysis.* and coupling.analysis.* (analysis_keys.cpp).
 void declare_sph_analysis_keys(Schema& schema);
 void declare_coupled_analysis_keys(Schema& schema);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "added_mass.hpp"
 #include "coupling_settings.hpp"
 #include "coupled_fluid.hpp"
@@ -10,6 +12,7 @@
 #include "fvm_coupled_fluid.hpp"
 #include "implicit_drag_steps.hpp"
 #include "lift_saffman_mei.hpp"
+#include "parallel_setup.hpp"
 #include "sph_coupled_fluid.hpp"
 #include "sph_dem_analysis.hpp"
 #include "stop_times.hpp"
@@ -30,10 +33,15 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
         reference_drag_(config.string("coupling.drag")),
         vtk_format_(io::vtk_format_named(config.string("case.vtk_format"))) {
     const std::string& method = config.string("fluid.method");
+    auto decomposition = decomposition_from_config(config, domain);
     if (method == "none") {
-      dem_ = dem::make_solver(config, domain);
+      dem_ = dem::make_solver(config, domain, std::move(decomposition));
       return;
     }
+    if (decomposition && decomposition->comm.distributed())
+      config.fail("fluid.method", fmt::format("\"none\" in a run over {} ranks (the SPH and FVM fluids and their "
+                                              "couplings run on one rank for now)",
+                                              decomposition->comm.size()));
     settings_ = coupling::coupling_settings_from_config(config, 1.0);
     fluid_gravity_ = config.vec3("fluid.gravity");
     dem::DemSetup setup = dem::setup_from_config(config, domain);
@@ -136,7 +144,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   std::vector<double> series_values() const override {
-    if (!fluid_) return dem_series_values(*dem_);
+    if (!fluid_) return dem_series_values(*dem_, spheres());
     if (analysis_) return analysis_->series_values(*this);
     const auto& p = dem_->particles();
     Vec3 v;
@@ -154,8 +162,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
-    if (!fluid_) return {write_dem_frame(out, frame, *dem_, vtk_format_)};
-    return {fluid_->write_frame(out, frame), write_dem_frame(out, frame, *dem_, vtk_format_)};
+    if (!fluid_) return {write_dem_frame(out, frame, spheres(), vtk_format_)};
+    return {fluid_->write_frame(out, frame), write_dem_frame(out, frame, dem_->particles(), vtk_format_)};
   }
 
   std::optional<UnconvergedSolves> unconverged_solves() const override {
@@ -166,7 +174,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   std::unique_ptr<FluidFields> fluid_fields() const override { return fluid_ ? fluid_->fields() : nullptr; }
-  const dem::ParticleStore* solid_particles() const override { return &dem_->particles(); }
+  const dem::ParticleStore* solid_particles() const override { return &spheres(); }
   std::optional<dem::WallLoads> wall_loads() const override { return dem_->wall_loads(); }
 
   bool done() const override { return analysis_ && analysis_->done(); }
@@ -179,6 +187,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
 
   // Scheduled stops are not state: the runner announces them again after a restart.
   void save(io::CheckpointWriter& out) const override {
+    if (!fluid_ && dem_->exchange()) return save_gathered_dem_state(out, *dem_, spheres());
     if (!fluid_) return save_dem_state(out, *dem_);
     out.tag(fluid_->checkpoint_name());
     out.value(time_), out.value(steps_), out.value(last_dt_), out.value(substeps_);
@@ -218,7 +227,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   void finish(io::OutputDir& out, nlohmann::json& results) override {
-    if (!fluid_) return dem_results(*dem_, results);
+    if (!fluid_) return dem_results(*dem_, spheres(), results);
     results["solid_particles"] = dem_->particles().owned();
     results["coupling_mode"] = coupling::to_string(settings_.mode);
     results["drag_law"] = fluid_->drag().name();
@@ -316,6 +325,18 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
     fluid_->add_forces(f, f);
   }
 
+  // The spheres as the outputs read them: in a decomposed run all of them at
+  // rank 0 by id (gathered once per step, collective), else the solver's.
+  const dem::ParticleStore& spheres() const {
+    const dem::SphereExchange* exchange = dem_->exchange();
+    if (!exchange) return dem_->particles();
+    if (gathered_step_ != dem_->step_count() || !gathered_) {
+      gathered_ = dem::gather_by_id(dem_->particles(), exchange->comm());
+      gathered_step_ = dem_->step_count();
+    }
+    return *gathered_;
+  }
+
   // eps_i and F_D of the last sample, by sphere id (the store may reorder).
   void record_samples() {
     const auto& p = dem_->particles();
@@ -334,6 +355,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   Vec3 fluid_gravity_;
   bool movable_ = false;
   std::unique_ptr<dem::DemSolver> dem_;
+  mutable std::optional<dem::ParticleStore> gathered_;  // spheres(): of step gathered_step_
+  mutable std::uint64_t gathered_step_ = 0;
   std::unique_ptr<CoupledAnalysis> analysis_;
   std::unique_ptr<CoupledFluid> fluid_;
   StopTimes stops_;

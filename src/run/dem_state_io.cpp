@@ -52,6 +52,14 @@ void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver) {
   out.tag("dem-end");
 }
 
+void save_gathered_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver, const dem::ParticleStore& spheres) {
+  out.tag("dem-gathered");
+  out.value(solver.time());
+  out.value<std::uint64_t>(solver.step_count());
+  out.value<std::uint64_t>(spheres.owned());
+  const_cast<dem::ParticleStore&>(spheres).visit_sphere_arrays([&](auto& field) { out.array(field); });
+}
+
 void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver) {
   in.tag("dem");
   const auto spheres = in.value<std::uint64_t>();
@@ -84,8 +92,7 @@ void write_spheres_csv(const std::filesystem::path& file, const dem::ParticleSto
   if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
-FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::DemSolver& solver, io::VtkFormat format) {
-  const auto& p = solver.particles();
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& p, io::VtkFormat format) {
   const std::size_t n = p.owned();
   std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
   std::vector<io::ScalarField> scalars{{"radius", {}}, {"id", {}}, {"clump", {}}, {"fixed", {}}, {"speed", {}}};
@@ -111,8 +118,7 @@ struct BedState {
   double kinetic_energy = 0.0, max_speed = 0.0, mean_z = 0.0, top_z = 0.0, bottom_z = 0.0, mean_velocity_z = 0.0;
 };
 
-BedState bed_state(const dem::DemSolver& solver) {
-  const auto& p = solver.particles();
+BedState bed_state(const dem::ParticleStore& p) {
   BedState b;
   double mass = 0.0, momentum_z = 0.0;
   b.top_z = -std::numeric_limits<double>::infinity();
@@ -145,19 +151,19 @@ std::vector<std::string> dem_series_columns() {
           "contacts", "wall_contacts", "max_overlap_ratio", "gravity_factor"};
 }
 
-std::vector<double> dem_series_values(const dem::DemSolver& solver) {
-  const BedState b = bed_state(solver);
+std::vector<double> dem_series_values(const dem::DemSolver& solver, const dem::ParticleStore& spheres) {
+  const BedState b = bed_state(spheres);
   const dem::ContactCounts c = solver.contact_counts();
   return {b.kinetic_energy, b.max_speed, b.mean_velocity_z, b.mean_z, b.top_z, b.bottom_z,
           static_cast<double>(c.pairs), static_cast<double>(c.walls), c.max_overlap_ratio,
           solver.gravity_factor()};
 }
 
-void dem_results(const dem::DemSolver& solver, nlohmann::json& results) {
-  const BedState b = bed_state(solver);
+void dem_results(const dem::DemSolver& solver, const dem::ParticleStore& spheres, nlohmann::json& results) {
+  const BedState b = bed_state(spheres);
   const dem::ContactCounts c = solver.contact_counts();
   const auto& model = solver.contact_model();
-  results["spheres"] = solver.particles().owned();
+  results["spheres"] = spheres.owned();
   results["clumps"] = solver.clumps().count();
   results["final_kinetic_energy"] = b.kinetic_energy;
   results["final_max_speed"] = b.max_speed;

@@ -19,6 +19,11 @@ namespace laden::run {
 // more: the spheres poured so far).
 void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver);
 void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
+// A decomposed run's DEM state as one rank-independent record: time, steps
+// and every sphere's arrays by id (`spheres`: gather_by_id's). What its
+// state digest is taken over; not read back (a restart over ranks is not
+// there yet).
+void save_gathered_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver, const dem::ParticleStore& spheres);
 
 // The spheres as a CSV that [[solids.file]] reads back (sphere_file.hpp):
 // id,x,y,z,d,vx,vy,vz,density, by id, every number with 17 significant
@@ -27,11 +32,12 @@ void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
 void write_spheres_csv(const std::filesystem::path& file, const dem::ParticleStore& spheres);
 
 // VTK frame of the spheres: radius, id, clump, fixed, velocity, angular velocity, force.
-FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::DemSolver& solver, io::VtkFormat format);
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& spheres, io::VtkFormat format);
 
 // A DEM-only run's series.csv (energies, speeds, contacts, bed heights) and results.
 std::vector<std::string> dem_series_columns();
-std::vector<double> dem_series_values(const dem::DemSolver& solver);
-void dem_results(const dem::DemSolver& solver, nlohmann::json& results);
+// spheres: the solver's, or all of them gathered (a decomposed run).
+std::vector<double> dem_series_values(const dem::DemSolver& solver, const dem::ParticleStore& spheres);
+void dem_results(const dem::DemSolver& solver, const dem::ParticleStore& spheres, nlohmann::json& results);
 
 }  // namespace laden::run

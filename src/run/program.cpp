@@ -22,6 +22,7 @@ Schema full_schema() {
   declare_coupling_keys(schema);
   declare_coupled_analysis_keys(schema);
   declare_monitor_keys(schema);
+  declare_parallel_keys(schema);
   return schema;
 }
 

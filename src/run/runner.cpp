@@ -90,7 +90,7 @@ class RunLoop {
       bool frame_now = false;
       const double end = sim_.end_time();
       while (sim_.time() < end - 1e-12 * end && !sim_.done()) {
-        if (interrupts_.received()) return interrupted(start);
+        if (options_.comm.any(interrupts_.received() != 0)) return interrupted(start);
         sim_.advance();
         if (!std::isfinite(sim_.time()))
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
@@ -169,6 +169,13 @@ class RunLoop {
   }
 
   void write_checkpoint() {
+    if (options_.comm.distributed()) {
+      if (!checkpoint_note_)
+        out_.log(fmt::format("no checkpoints: a run over {} ranks does not write them yet", options_.comm.size()),
+                 !options_.quiet);
+      checkpoint_note_ = true;
+      return;
+    }
     io::CheckpointWriter writer(out_.file("checkpoint.bin"), case_identity(config_));
     writer.tag("laden-checkpoint");
     writer.text(options_.case_name);
@@ -239,15 +246,16 @@ class RunLoop {
   // SIGINT or SIGTERM: the step is finished; the state is saved as a
   // checkpoint to restart from, the summary says why the run stopped.
   int interrupted(Clock::time_point start) {
-    const int signal = interrupts_.received();
+    const int signal = interrupts_.received() ? interrupts_.received() : 15;  // another rank's: SIGTERM
     const Failure stop{128 + signal, "interrupted", fmt::format("{} at t = {:.9g} s, step {}", InterruptWatch::name(signal),
                                                                 sim_.time(), sim_.step_count())};
     series_file_->flush();
     monitors_.flush();
     write_checkpoint();
-    out_.log(fmt::format("interrupted by {}; checkpoint {} (t = {:.9g} s, step {}); continue with --restart",
-                         InterruptWatch::name(signal), out_.file("checkpoint.bin").string(), *checkpoint_time_,
-                         *checkpoint_step_));
+    if (checkpoint_step_)
+      out_.log(fmt::format("interrupted by {}; checkpoint {} (t = {:.9g} s, step {}); continue with --restart",
+                           InterruptWatch::name(signal), out_.file("checkpoint.bin").string(), *checkpoint_time_,
+                           *checkpoint_step_));
     write_summary(start, "interrupted", &stop, nullptr);
     return stop.exit_code;
   }
@@ -299,7 +307,9 @@ class RunLoop {
     }
     summary["laden_version"] = options_.version;
     summary["fluid_method"] = config_.string("fluid.method");
-    summary["threads"] = options_.threads;
+    summary["threads"] = options_.threads;  // per rank
+    summary["ranks"] = options_.comm.size();
+    summary["processors"] = options_.processors;
     if (const auto lanes = lane_widths(config_.string("case.simd"), this_processor()))  // what case.simd ran
       summary["simd_lanes"] = {{"sph", lanes->sph}, {"dem", lanes->dem}};
     summary["time"] = sim_.time();
@@ -333,6 +343,7 @@ class RunLoop {
   double progress_interval_ = 2.0;
   int frame_ = 0;
   std::string digest_;
+  bool checkpoint_note_ = false;
   std::optional<double> checkpoint_time_;  // of the last checkpoint written
   std::optional<std::uint64_t> checkpoint_step_;
   static constexpr int max_logged_warnings = 20;

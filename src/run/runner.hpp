@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "communicator.hpp"
 #include "interrupt_watch.hpp"
 #include "monitor_set.hpp"
 #include "simulation.hpp"
@@ -21,6 +22,11 @@ struct RunOptions {
   // set-up is noted too (the run then stops after its start checkpoint); when
   // null, the run loop installs its own.
   const InterruptWatch* interrupts = nullptr;
+  // The ranks of an MPI run: every rank runs the loop, in step, and agrees
+  // each step on a signal; rank 0 writes the files. A run over more than one
+  // rank writes no checkpoint yet (its state is spread over the ranks).
+  parallel::Communicator comm;
+  std::array<int, 3> processors{1, 1, 1};
 };
 
 // Runs to the end time. Returns an exit code: ok; numerical_failure after a

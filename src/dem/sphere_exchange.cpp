@@ -1,0 +1,173 @@
+#include "sphere_exchange.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "byte_buffer.hpp"
+
+namespace laden::dem {
+
+namespace {
+
+using parallel::ByteReader;
+using parallel::ByteWriter;
+
+void pack_sphere(ParticleStore& p, std::size_t i, ByteWriter& out) {
+  p.visit_sphere_arrays([&](auto& field) { out.put(field[i]); });
+}
+
+void unpack_sphere(ParticleStore& p, ByteReader& in) {
+  p.visit_sphere_arrays([&](auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    field.push_back(in.get<T>());
+  });
+}
+
+}  // namespace
+
+SphereExchange::SphereExchange(Decomposition decomposition, double reach) : d_(std::move(decomposition)), reach_(reach) {}
+
+void SphereExchange::migrate(ParticleStore& p, ContactRecords& records) const {
+  const auto& grid = d_.grid;
+  if (p.size() != p.owned()) throw std::logic_error("SphereExchange::migrate with halo copies in the store");
+  for (int axis = 0; axis < 3; ++axis) {
+    const int n_axis = grid.counts()[axis];
+    if (n_axis == 1) continue;
+    const int mine = grid.coordinate(axis);
+    for (int side : {-1, 1}) {
+      const int to = grid.neighbour(axis, side), from = grid.neighbour(axis, -side);
+      const int target = (mine + side + n_axis) % n_axis;
+      // Spheres whose cell along this axis is the neighbour's on this side.
+      std::vector<std::uint8_t> keep(p.owned(), 1);
+      std::vector<std::int64_t> leaving;
+      ByteWriter out;
+      std::uint64_t count = 0;
+      for (std::size_t i = 0; i < p.owned(); ++i) {
+        const double x = axis == 0 ? p.position[i].x : axis == 1 ? p.position[i].y : p.position[i].z;
+        const int cell = grid.cell_of(x, axis);
+        if (cell == mine || to < 0 || cell != target) continue;
+        keep[i] = 0;
+        leaving.push_back(p.id[i]);
+        ++count;
+      }
+      out.put(count);
+      for (std::size_t i = 0; i < p.owned(); ++i)
+        if (!keep[i]) pack_sphere(p, i, out);
+      // Their contact records (those of a pair with a staying sphere stay too).
+      std::sort(leaving.begin(), leaving.end());
+      const auto gone = [&](std::int64_t id) { return std::binary_search(leaving.begin(), leaving.end(), id); };
+      std::uint64_t pair_count = 0, wall_count = 0;
+      for (const auto& r : records.pairs) pair_count += gone(r.low) || gone(r.high);
+      for (const auto& r : records.walls) wall_count += gone(r.sphere);
+      out.put(pair_count);
+      for (const auto& r : records.pairs)
+        if (gone(r.low) || gone(r.high)) out.put(r);
+      out.put(wall_count);
+      for (const auto& r : records.walls)
+        if (gone(r.sphere)) out.put(r);
+      const std::vector<char> in_bytes = d_.comm.exchange(to, out.take(), from);
+      p.keep_owned(keep);
+      if (in_bytes.empty()) continue;
+      ByteReader in(in_bytes);
+      const auto arrivals = in.get<std::uint64_t>();
+      for (std::uint64_t k = 0; k < arrivals; ++k) unpack_sphere(p, in);
+      p.set_owned(p.size());
+      const auto pairs_in = in.get<std::uint64_t>();
+      for (std::uint64_t k = 0; k < pairs_in; ++k) records.pairs.push_back(in.get<PairRecord>());
+      const auto walls_in = in.get<std::uint64_t>();
+      for (std::uint64_t k = 0; k < walls_in; ++k) records.walls.push_back(in.get<WallRecord>());
+      records.sort_unique();
+    }
+  }
+}
+
+void SphereExchange::build_halo(ParticleStore& p) {
+  p.drop_halo();
+  swaps_.clear();
+  const auto& grid = d_.grid;
+  const double pad = reach_ * (1.0 + 1e-9);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (grid.counts()[axis] == 1) continue;
+    const std::size_t present = p.size();  // owned and the halo of earlier axes
+    const double lo = grid.box_lo(axis), hi = grid.box_hi(axis);
+    for (int side : {-1, 1}) {
+      Swap swap;
+      swap.to = grid.neighbour(axis, side);
+      swap.from = grid.neighbour(axis, -side);
+      ByteWriter out;
+      if (swap.to >= 0)
+        for (std::size_t i = 0; i < present; ++i) {
+          const double x = axis == 0 ? p.position[i].x : axis == 1 ? p.position[i].y : p.position[i].z;
+          if (side < 0 ? x < lo + pad : x >= hi - pad) swap.send.push_back(static_cast<std::uint32_t>(i));
+        }
+      out.put(static_cast<std::uint64_t>(swap.send.size()));
+      for (std::uint32_t i : swap.send) pack_sphere(p, i, out);
+      const std::vector<char> in_bytes = d_.comm.exchange(swap.to, out.take(), swap.from);
+      swap.first = p.size();
+      if (!in_bytes.empty()) {
+        ByteReader in(in_bytes);
+        swap.count = in.get<std::uint64_t>();
+        for (std::size_t k = 0; k < swap.count; ++k) unpack_sphere(p, in);
+      }
+      swaps_.push_back(std::move(swap));
+    }
+  }
+  // Halo copies are not integrated: no force of their own.
+  for (std::size_t i = p.owned(); i < p.size(); ++i) p.force[i] = p.torque[i] = p.external_force[i] = Vec3{};
+}
+
+void SphereExchange::update_halo(ParticleStore& p) const {
+  for (const Swap& swap : swaps_) {
+    ByteWriter out;
+    for (std::uint32_t i : swap.send) {
+      out.put(p.position[i]);
+      out.put(p.velocity[i]);
+      out.put(p.angular_velocity[i]);
+    }
+    const std::vector<char> in_bytes = d_.comm.exchange(swap.to, out.take(), swap.from);
+    if (swap.count == 0) continue;
+    ByteReader in(in_bytes);
+    for (std::size_t k = swap.first; k < swap.first + swap.count; ++k) {
+      p.position[k] = in.get<Vec3>();
+      p.velocity[k] = in.get<Vec3>();
+      p.angular_velocity[k] = in.get<Vec3>();
+    }
+  }
+}
+
+ParticleStore gather_by_id(const ParticleStore& local, const parallel::Communicator& comm) {
+  ParticleStore& source = const_cast<ParticleStore&>(local);  // read only: pack_sphere reads
+  ByteWriter out;
+  out.put(static_cast<std::uint64_t>(local.owned()));
+  for (std::size_t i = 0; i < local.owned(); ++i) pack_sphere(source, i, out);
+  const auto parts = comm.gather(out.take());
+  ParticleStore all;
+  for (const auto& bytes : parts) {
+    ByteReader in(bytes);
+    const auto n = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k) unpack_sphere(all, in);
+  }
+  all.set_owned(all.size());
+  std::vector<std::uint32_t> order(all.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
+  all.permute(order);
+  return all;
+}
+
+std::uint64_t sphere_state_digest(const ParticleStore& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto add = [&h](const void* data, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  for (std::size_t i = 0; i < s.owned(); ++i) {
+    add(&s.id[i], sizeof s.id[i]);
+    for (const Vec3* v : {&s.position[i], &s.velocity[i], &s.angular_velocity[i], &s.force[i], &s.torque[i]})
+      add(v, sizeof *v);
+  }
+  return h;
+}
+
+}  // namespace laden::dem

@@ -1,0 +1,75 @@
+// The DEM over MPI ranks: each rank owns the spheres whose centres lie in its
+// box of the rank grid (parallel/rank_grid.hpp) and holds halo copies of the
+// spheres of its neighbours within `reach` (2 R_max + skin) of its faces, as
+// LAMMPS's `comm` does: three axes in turn, each in both directions, a later
+// axis forwarding what an earlier one brought, so edge and corner neighbours
+// arrive without messages of their own.
+//
+// Border pairs are computed on both sides (no reverse communication of
+// forces): each rank evaluates every pair with an owned partner, with the same
+// inputs, so both owners get the same bits; the gather sums a sphere's
+// contacts by partner id (contact_pair_list.hpp). Periodic neighbours come as
+// copies with their raw positions, and the contact uses the minimum image of
+// the difference, as on one rank: a copy shifted by the box length would round
+// differently and the result would depend on the rank count.
+//
+// At each neighbour rebuild the spheres that left the box move to their new
+// owner with their contact histories (ContactRecords), then the halo is built
+// again; between rebuilds the halo copies get new positions and velocities
+// each step (update_halo).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "communicator.hpp"
+#include "contact_pair_list.hpp"
+#include "particle_store.hpp"
+#include "rank_grid.hpp"
+
+namespace laden::dem {
+
+struct Decomposition {
+  parallel::Communicator comm;
+  parallel::RankGrid grid;
+};
+
+class SphereExchange {
+ public:
+  SphereExchange(Decomposition decomposition, double reach);
+
+  const Decomposition& decomposition() const { return d_; }
+  const parallel::Communicator& comm() const { return d_.comm; }
+  double reach() const { return reach_; }
+
+  // Sends every owned sphere whose centre left this rank's box to its owner,
+  // with the records of its contacts, and takes in those that arrive. The
+  // store must hold no halo. records: this rank's, merged with the arrivals'.
+  void migrate(ParticleStore& p, ContactRecords& records) const;
+  // Drops the halo and builds it again from the current positions.
+  void build_halo(ParticleStore& p);
+  // New positions, velocities and angular velocities of the halo copies.
+  void update_halo(ParticleStore& p) const;
+
+  std::size_t halo_messages() const { return swaps_.size(); }
+
+ private:
+  struct Swap {
+    int to = -1, from = -1;
+    std::vector<std::uint32_t> send;  // indices sent
+    std::size_t first = 0, count = 0; // where the received copies lie
+  };
+  Decomposition d_;
+  double reach_;
+  std::vector<Swap> swaps_;
+};
+
+// All owned spheres of every rank at rank 0, ordered by id, owned (empty
+// elsewhere). Collective.
+ParticleStore gather_by_id(const ParticleStore& local, const parallel::Communicator& comm);
+
+// FNV-1a over the positions, velocities, angular velocities, forces and
+// torques of spheres ordered by id: the same for the same state whatever the
+// rank count or index order.
+std::uint64_t sphere_state_digest(const ParticleStore& by_id);
+
+}  // namespace laden::dem

@@ -1,0 +1,65 @@
+#include "rank_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace laden::parallel {
+
+RankGrid::RankGrid(std::array<int, 3> counts, Vec3 lo, Vec3 hi, std::array<bool, 3> periodic, int rank)
+    : counts_(counts), lo_{lo.x, lo.y, lo.z}, hi_{hi.x, hi.y, hi.z}, periodic_(periodic), rank_(rank) {
+  for (int c : counts_)
+    if (c < 1) throw std::invalid_argument("RankGrid: every axis needs at least one rank");
+  if (rank < 0 || rank >= ranks()) throw std::invalid_argument("RankGrid: rank beyond the grid");
+  coords_[0] = rank % counts_[0];
+  coords_[1] = (rank / counts_[0]) % counts_[1];
+  coords_[2] = rank / (counts_[0] * counts_[1]);
+}
+
+std::array<int, 3> RankGrid::choose(int ranks, Vec3 lo, Vec3 hi, int dimension) {
+  const double length[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+  std::array<int, 3> best{ranks, 1, 1};
+  double best_surface = std::numeric_limits<double>::infinity();
+  for (int px = 1; px <= ranks; ++px) {
+    if (ranks % px) continue;
+    for (int py = 1; py <= ranks / px; ++py) {
+      if ((ranks / px) % py) continue;
+      const int pz = ranks / px / py;
+      if (dimension < 3 && pz != 1) continue;
+      const double a = length[0] / px, b = length[1] / py, c = length[2] / pz;
+      const double surface = dimension < 3 ? a + b : a * b + b * c + a * c;
+      if (surface < best_surface * (1.0 - 1e-12)) {
+        best_surface = surface;
+        best = {px, py, pz};
+      }
+    }
+  }
+  return best;
+}
+
+int RankGrid::neighbour(int axis, int side) const {
+  std::array<int, 3> c = coords_;
+  c[axis] += side;
+  if (c[axis] < 0 || c[axis] >= counts_[axis]) {
+    if (!periodic_[axis]) return -1;
+    c[axis] = (c[axis] + counts_[axis]) % counts_[axis];
+  }
+  return rank_of(c);
+}
+
+double RankGrid::box_lo(int axis) const { return lo_[axis] + width(axis) * coords_[axis]; }
+double RankGrid::box_hi(int axis) const {
+  return coords_[axis] + 1 == counts_[axis] ? hi_[axis] : lo_[axis] + width(axis) * (coords_[axis] + 1);
+}
+
+int RankGrid::cell_of(double x, int axis) const {
+  if (counts_[axis] == 1) return 0;
+  const double f = std::floor((x - lo_[axis]) / width(axis));
+  if (!(f >= 0.0)) return 0;  // also NaN
+  return std::min(counts_[axis] - 1, static_cast<int>(f));
+}
+
+int RankGrid::owner_of(const Vec3& x) const { return rank_of({cell_of(x.x, 0), cell_of(x.y, 1), cell_of(x.z, 2)}); }
+
+}  // namespace laden::parallel

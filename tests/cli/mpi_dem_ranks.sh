@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# The DEM over MPI ranks (docs/parallel.md): a bed of spheres thrown sideways
+# through periodic sides, so spheres cross rank borders and the periodic
+# seam, run on 1, 2, 3 and 4 ranks and on several rank grids. Every run must
+# end in the same state: the same state_digest in summary.json, and a
+# spheres_final.csv (17 digits) equal to that of the run without mpirun.
+# Bad decompositions end with exit 2 naming parallel.processors.
+set -u
+laden=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+mpi() { mpirun --oversubscribe -np "$@"; }
+
+digest() { grep -o '"state_digest": "[0-9a-f]*"' "$1/summary.json" | cut -d'"' -f4; }
+
+cat > "$work/bed.toml" <<'CASE'
+[case]
+name = "mpi_bed"
+end_time = 0.04
+output_interval = 0.0
+series_interval = 0.01
+[domain]
+lo = [0.0, 0.0, 0.0]
+hi = [0.064, 0.064, 0.06]
+periodic = ["x", "y"]
+[fluid]
+method = "none"
+[solids]
+diameter = 0.004
+density = 1200.0
+[[solids.blocks]]
+origin = [0.0025, 0.0025, 0.003]
+counts = [12, 12, 6]
+spacing = 0.0051
+jitter = 0.3
+velocity = [0.4, -0.3, 0.0]
+[dem]
+kn = 2000.0
+damping_model = "viscous"
+gamma_n = 4300.0
+tangential_damping = 0.5
+friction = 0.5
+time_step = 2e-5
+CASE
+# The same bed with Hertz-Mindlin contacts and the "epsd" rolling spring (its
+# history crosses ranks too).
+sed -e '/^kn = /d' -e '/^damping_model = /d' -e '/^gamma_n = /d' -e '/^tangential_damping = /d' "$work/bed.toml" > "$work/hertz.toml"
+cat >> "$work/hertz.toml" <<'CASE'
+normal_model = "hertz"
+tangential_model = "mindlin"
+youngs_modulus = 5e6
+poisson_ratio = 0.3
+restitution = 0.5
+rolling_model = "epsd"
+rolling_friction = 0.1
+CASE
+
+run_case() {  # name, extra arguments...
+  local name=$1; shift
+  "$@" --out "$work/$name" > "$work/$name.log" 2>&1 || { echo "FAIL $name: exit $?"; tail -5 "$work/$name.log"; failures=$((failures+1)); }
+}
+
+check_family() {  # label, case file
+  local label=$1 case_file=$2; shift 2
+  local before=$failures
+  run_case "$label.serial" "$laden" run "$case_file"
+  local reference="" ref_name=""
+  for layout in "1 0,0,0" "2 0,0,0" "3 0,0,0" "4 0,0,0" "4 2,2,1" "4 1,1,4" "2 1,1,2"; do
+    local n=${layout% *} p=${layout#* }
+    local name="$label.np$n.$(echo $p | tr , x)"
+    run_case "$name" mpi "$n" "$laden" run "$case_file" --set "parallel.processors=[$p]"
+    local d; d=$(digest "$work/$name")
+    if [ -z "$reference" ]; then reference=$d; ref_name=$name; fi
+    if [ -z "$d" ] || [ "$d" != "$reference" ]; then
+      echo "FAIL $name: state_digest $d, $ref_name gave $reference"; failures=$((failures+1))
+    fi
+    if ! cmp -s "$work/$name/spheres_final.csv" "$work/$label.serial/spheres_final.csv"; then
+      echo "FAIL $name: spheres_final.csv differs from the run without mpirun"; failures=$((failures+1))
+    fi
+  done
+  [ $failures -eq $before ] && echo "ok   $label: 1-4 ranks, grids 1x1x1 .. 2x2x1, 1x1x4: digest $reference"
+}
+
+check_family hooke "$work/bed.toml"
+check_family hertz "$work/hertz.toml"
+
+# The digest can fail: other physics end elsewhere.
+run_case other mpi 2 "$laden" run "$work/bed.toml" --set dem.friction=0.3
+other=$(digest "$work/other"); same=$(digest "$work/hooke.np2.0x0x0")
+[ -n "$other" ] && [ "$other" != "$same" ] || { echo "FAIL: friction 0.3 gave the same digest"; failures=$((failures+1)); }
+
+expect_refusal() {  # name, text the message must hold, command...
+  local name=$1 text=$2; shift 2
+  "$@" --out "$work/$name" > "$work/$name.txt" 2>&1
+  local rc=$?
+  if [ $rc -ne 2 ] || ! grep -q -- "$text" "$work/$name.txt"; then
+    echo "FAIL $name: exit $rc (expected 2 naming '$text')"; cat "$work/$name.txt"; failures=$((failures+1))
+  elif [ -e "$work/$name/summary.json" ]; then
+    echo "FAIL $name: refused but wrote a summary"; failures=$((failures+1))
+  else
+    echo "ok   $name: $(grep -m1 error "$work/$name.txt")"
+  fi
+}
+expect_refusal product "parallel.processors" mpi 2 "$laden" run "$work/bed.toml" --set "parallel.processors=[3,1,1]"
+expect_refusal fraction "parallel.processors" mpi 2 "$laden" run "$work/bed.toml" --set "parallel.processors=[1.5,1,1]"
+expect_refusal thin "less than" mpi 4 "$laden" run "$work/bed.toml" --set "parallel.processors=[1,1,4]" --set solids.diameter=0.0051 --set dem.neighbour_skin=2.0
+expect_refusal fluid "fluid.method" mpi 2 "$laden" run "$src/cases/paper/single_particle.toml"
+
+exit $((failures > 0))
