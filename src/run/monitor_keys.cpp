@@ -55,6 +55,10 @@ void declare_monitor_keys(Schema& s) {
           .positive()
           .optional();
   fraction.upper = 1.0;  // (0, 1]
+  s.boolean("monitors[].surface", false,
+            "solids: also report the bed's surface, where the solids fraction (over the cross-section and a slab "
+            "one diameter thick) falls to half the bed's bulk value, from the top down")
+      .optional();
   s.strings("monitors[].walls", {},
             "wall_force: the DEM walls whose contact loads are summed, by name (box faces \"xlo\" .. \"zhi\", "
             "or walls[].name), e.g. [\"distributor\"]")

@@ -2,8 +2,9 @@
 // Columns: n; x_mean, y_mean, z_mean (centre of mass), x_min .. z_min,
 // x_max .. z_max of the centres; vx_mean .. vz_max likewise of the velocities;
 // ke_translation, ke_rotation, ke; top (the highest sphere surface along the
-// bed direction); and level (below which `fraction` of the solid volume lies)
-// when fraction is given. The bed direction is `axis` ("z" up, "-z" down, ...),
+// bed direction); level (below which `fraction` of the solid volume lies)
+// when fraction is given; and surface (the bed's surface from its
+// solids-fraction profile, bed_surface_level) when surface = true. The bed direction is `axis` ("z" up, "-z" down, ...),
 // by default against solids.gravity (its largest component).
 #include <cmath>
 
@@ -18,8 +19,8 @@ namespace {
 
 class SolidsMonitor final : public Monitor {
  public:
-  SolidsMonitor(SphereSelection selection, BedDirection direction, std::optional<double> fraction)
-      : selection_(selection), direction_(direction), fraction_(fraction) {}
+  SolidsMonitor(SphereSelection selection, BedDirection direction, std::optional<double> fraction, bool surface)
+      : selection_(selection), direction_(direction), fraction_(fraction), surface_(surface) {}
 
   std::vector<std::string> columns() const override {
     std::vector<std::string> c = {"n"};
@@ -28,12 +29,13 @@ class SolidsMonitor final : public Monitor {
         for (const char* axis : {"x", "y", "z"}) c.push_back(fmt::format("{}{}_{}", q, axis, stat));
     c.insert(c.end(), {"ke_translation", "ke_rotation", "ke", "top"});
     if (fraction_) c.push_back("level");
+    if (surface_) c.push_back("surface");
     return c;
   }
 
   std::vector<double> measure(const FluidFields*, const dem::ParticleStore* solids) const override {
     if (!solids) throw std::logic_error("solids monitor observed without spheres");
-    const SolidsStatistics s = solids_statistics(*solids, selection_, direction_, fraction_);
+    const SolidsStatistics s = solids_statistics(*solids, selection_, direction_, fraction_, surface_);
     std::vector<double> v = {double(s.count)};
     for (const Vec3* q : {&s.mean_position, &s.min_position, &s.max_position, &s.mean_velocity, &s.min_velocity,
                           &s.max_velocity})
@@ -41,6 +43,7 @@ class SolidsMonitor final : public Monitor {
     v.insert(v.end(), {s.translational_energy, s.rotational_energy, s.translational_energy + s.rotational_energy,
                        s.top});
     if (fraction_) v.push_back(s.level);
+    if (surface_) v.push_back(s.surface);
     return v;
   }
 
@@ -55,6 +58,7 @@ class SolidsMonitor final : public Monitor {
   SphereSelection selection_;
   BedDirection direction_;
   std::optional<double> fraction_;
+  bool surface_;
 };
 
 BedDirection bed_direction(const Config& table, const Config& config) {
@@ -79,7 +83,8 @@ std::unique_ptr<Monitor> make_solids_monitor(const Config& table, const MonitorC
   const BedDirection direction = bed_direction(table, context.config);
   std::optional<double> fraction;
   if (table.has("fraction")) fraction = table.real("fraction");
-  return std::make_unique<SolidsMonitor>(selection, direction, fraction);
+  const bool surface = table.has("surface") && table.boolean("surface");
+  return std::make_unique<SolidsMonitor>(selection, direction, fraction, surface);
 }
 
 }  // namespace laden::run

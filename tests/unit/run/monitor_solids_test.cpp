@@ -1,6 +1,6 @@
 // Statistics of hand-made sets of spheres, computed here by hand: count,
-// centre of mass, extremes, kinetic energy, bed top and the volume-fraction
-// level; and the id ranges of [[solids.blocks]] against the DEM's own setup.
+// centre of mass, extremes, kinetic energy, bed top, the volume-fraction
+// level and the bed surface from the solids-fraction profile; and the id ranges of [[solids.blocks]] against the DEM's own setup.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -114,6 +114,66 @@ TEST(MonitorSolids, VolumeFractionLevelSlicesSpheres) {
   EXPECT_NEAR(values.back(), r, 1e-14);
   EXPECT_EQ(columns[columns.size() - 2], "top");
   EXPECT_DOUBLE_EQ(values[values.size() - 2], 4 * r);
+}
+
+// Layers of n equal spheres (radius r) stacked in line: centres at r, 3r, ...,
+// (2L - 1) r. A slab one diameter thick holds exactly one layer's volume V_l
+// wherever it lies inside the stack, which is the bulk 0.5 V / (q75 - q25)
+// times 2r (q25 = 2L r / 4, q75 = 3 (2L r) / 4 for whole layers, L = 4); above
+// (2L - 1) r it holds the top layer's part above q - r, which is half of V_l
+// at q - r = (2L - 1) r: the surface is the top of the stack, 2L r.
+std::vector<double> stacked_layers(int layers, int per_layer, double r) {
+  std::vector<double> centres;
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < per_layer; ++j) centres.push_back((2 * k + 1) * r);
+  return centres;
+}
+
+TEST(MonitorSolids, BedSurfaceIsTheTopOfAStackedBed) {
+  const double r = 0.001;
+  for (int per_layer : {1, 9, 100}) {
+    const auto centres = stacked_layers(4, per_layer, r);
+    const std::vector<double> radii(centres.size(), r);
+    EXPECT_NEAR(bed_surface_level(centres, radii), 8 * r, 1e-6 * r) << per_layer;
+  }
+}
+
+TEST(MonitorSolids, OnePerchedSphereHardlyMovesTheBedSurface) {
+  // 100 per layer and one more sphere resting on the top (centre 9r): the top
+  // moves by a diameter, to 10 r. The surface moves by delta where the slab
+  // [q - r, q + r] at q = 8r + delta holds half the bulk again (to first order
+  // in delta, the cross-section at a layer's mid-plane being pi r^2 a sphere):
+  // 100 (V_s / 2 - pi r^2 delta) + (V_s / 2 + pi r^2 delta) = 50 V_s (1 + e),
+  // e the bulk's relative shift (401 spheres; q25 and q75 move into the caps
+  // of the next layers), |e| < 1 %: delta = (0.5 - 50 e) V_s / (99 pi r^2),
+  // between 0 and (4/3) r / 99 = r / 74. So 0 < delta < r / 50.
+  const double r = 0.001;
+  auto centres = stacked_layers(4, 100, r);
+  centres.push_back(9 * r);
+  const std::vector<double> radii(centres.size(), r);
+  const double surface = bed_surface_level(centres, radii);
+  EXPECT_GT(surface, 8 * r);
+  EXPECT_LT(surface, 8 * r + r / 50.0);
+  EXPECT_NEAR(volume_fraction_level(centres, radii, 1.0), 10 * r, 1e-14);
+  // Through the monitor, downwards (axis -z): levels are coordinates, the surface is the stack's bottom.
+  const Config config = monitor_case(
+      "none", "[[monitors]]\nname = \"bed\"\nkind = \"solids\"\naxis = \"-z\"\nsurface = true\n");
+  const Domain domain = domain_from_config(config);
+  const auto monitor = make_monitor(config.tables("monitors")[0], MonitorContext{config, domain, "none", true});
+  dem::ParticleStore store;
+  for (double z : stacked_layers(4, 9, r)) {
+    dem::SphereSpec s;
+    s.position = {0.5, 0.5, 0.5 + z};
+    s.radius = r;
+    s.density = 1000.0;
+    store.add(s);
+  }
+  const auto columns = monitor->columns();
+  ASSERT_EQ(columns.back(), "surface");
+  EXPECT_NEAR(monitor->measure(nullptr, &store).back(), 0.5, 1e-6 * r);
+  EXPECT_TRUE(std::isnan(solids_statistics(store, SphereSelection::ids({50, 60}), BedDirection{2, 1.0}, std::nullopt,
+                                           true)
+                             .surface));
 }
 
 TEST(MonitorSolids, BlockIdRangesMatchTheDemSetup) {
