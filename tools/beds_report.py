@@ -20,11 +20,19 @@ For each run it computes, from published formulas only (not from the code's drag
   given beside it;
 - its buoyant weight per area W/A = N (rho_s - rho_f) V g / A;
 - Ergun (1952), Chem. Eng. Prog. 48:89, dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2)
-  + 1.75 rho_f (1 - eps) U^2 / (eps^3 d), at the fixed bed's fluid fraction (monitor
-  eps, the fluid method's eps over the bed interior) for a bed holding the solid
-  volume V_s = L (1 - eps) A, and integrated over the method's own eps along the
-  axis (monitor "axis"), both plus the ramp's acceleration of the fluid, rho_f dU/dt
-  times the integral of dz / eps between the levels;
+  + 1.75 rho_f (1 - eps) U^2 / (eps^3 d), at the fixed bed's fluid fraction for a bed
+  holding the solid volume V_s = L (1 - eps) A: the bed's own, eps = 1 - V_s / (A H)
+  with H from the distributor plate to the bed's surface (monitor "bed", column
+  "surface": where the solids fraction, over the section and a slab one diameter
+  thick, falls to half the bed's bulk value; one perched sphere cannot move it as it
+  moves the highest sphere's top, column "top", given beside it); and the fluid
+  method's eps over the bed interior (monitor eps); and integrated over the method's own eps along the
+  axis (monitor "axis"), and over parallel columns of cells (monitors "axis",
+  "axis_wall", "axis_corner": the 3 x 3 interior, 12 wall and 4 corner columns of the
+  5 x 5 grid, which share one dp/dz at each level and carry Ergun's U at their own eps,
+  the mean being U: the fluid channels along the looser wall columns), all plus the
+  ramp's acceleration of the fluid, rho_f dU/dt times the integral of dz / eps between
+  the levels;
 - the plateau (the bed held at the top velocity, from 0.4 s after the ramp; a run that ends with
   the ramp: its last tenth) against W/A and against the weight of
   the spheres off the distributor plate (monitor "bottom": those left touching it);
@@ -114,7 +122,7 @@ def analyse(run):
     ar = d**3 * rho_f * (rho_s - rho_f) * g / mu**2
     u_mf_wen_yu = (math.sqrt(33.7**2 + 0.0408 * ar) - 33.7) * mu / (rho_f * d)
 
-    def per_length(u, e):  # Ergun (1952), dp / L
+    def per_length(u, e):  # Ergun (1952), Chem. Eng. Prog. 48:89: dp / L
         return 150 * mu * (1 - e) ** 2 / (e**3 * d * d) * u + 1.75 * rho_f * (1 - e) / (e**3 * d) * u * u
 
     def bulk(u, e):  # the whole bed at one eps: L = (V_s / A) / (1 - e)
@@ -126,6 +134,27 @@ def analyse(run):
     def ergun_local(u, pts):  # over the method's eps between level1 and the axis' end
         return sum(per_length(u, e) for z, e in zip(z_axis, pts) if z >= level1) * dz
 
+    def ergun_columns(u, columns):
+        # parallel columns of cells (weight, eps along z): at each level the columns share one dp/dz = G
+        # and carry U_k with Ergun's G = a U_k + b U_k^2 at their eps; G makes the weighted mean of U_k
+        # the superficial U (the fluid channels through the looser columns)
+        def flow(grad, e):  # U from a U + b U^2 = grad, Ergun's two terms
+            a = 150 * mu * (1 - e) ** 2 / (e**3 * d * d)
+            b = 1.75 * rho_f * (1 - e) / (e**3 * d)
+            return 2 * grad / (a + math.sqrt(a * a + 4 * b * grad)) if a > 0 else math.inf
+
+        total = 0.0
+        for k, z in enumerate(z_axis):
+            if z < level1:
+                continue
+            es = [(w, pts[k]) for w, pts in columns]
+            lo, hi = min(per_length(u, e) for _, e in es), max(per_length(u, e) for _, e in es)
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if sum(w * flow(mid, e) for w, e in es) < u else (lo, mid)
+            total += 0.5 * (lo + hi) * dz
+        return total
+
     def acceleration(dudt, pts):  # rho_f dU/dt times the integral of dz / eps between the levels
         inside = sum(1 / e for z, e in zip(z_axis, pts) if z >= level1) * dz
         return rho_f * dudt * (inside + level2 - z_axis[-1])
@@ -136,6 +165,12 @@ def analyse(run):
     dp, eps, bed, line, bottom = monitor("dp"), monitor("eps"), monitor("bed"), monitor("axis"), monitor("bottom")
     times = [float(r["t"]) for r in dp]
     eps, bed, line = rows_at(eps, times), rows_at(bed, times), rows_at(line, times)
+    # the wall and corner columns of cells (FVM case, 5 x 5 cells: 9 interior read on the axis, 12 wall, 4 corner)
+    lateral = all(os.path.isfile(os.path.join(run, "monitors", f"axis_{m}.csv")) for m in ("wall", "corner"))
+    if lateral:
+        wall, corner = (rows_at(monitor(f"axis_{m}"), times) for m in ("wall", "corner"))
+    else:
+        wall = corner = line
     if method == "fvm":
         velocity = [table_velocity(t, table) for t in times]
         dp_bed = [float(r["dp"]) - rho_f * g * (level2 - level1) for r in dp]
@@ -153,8 +188,12 @@ def analyse(run):
                       for r, s in zip(dp, series)]
     ramp_start, ramp_end = table[-2][0], table[-1][0]
     dudt = (table[-1][3] - table[-2][3]) / (ramp_end - ramp_start)
-    series = [(u, p, float(e["eps"]), float(b["top"]), local_eps(ax), t <= ramp_end + 1e-9, 1 - float(e["solid_fraction"]))
-              for t, u, p, e, b, ax in zip(times, velocity, dp_bed, eps, bed, line) if t >= ramp_start]
+    if "surface" not in bed[0]:
+        sys.exit(f"beds_report: {run}: monitor bed has no column surface (surface = true in the case)")
+    series = [(u, p, float(e["eps"]), float(b["top"]), local_eps(ax), t <= ramp_end + 1e-9, 1 - float(e["solid_fraction"]),
+               float(b["surface"]), [(9 / 25, local_eps(ax)), (12 / 25, local_eps(wl)), (4 / 25, local_eps(co))])
+              for t, u, p, e, b, ax, wl, co in zip(times, velocity, dp_bed, eps, bed, line, wall, corner)
+              if t >= ramp_start]
     u = [s[0] for s in series]
     dpb = [s[1] for s in series]
     # the fixed bed: U from a tenth to half of Wen and Yu's U_mf
@@ -162,11 +201,15 @@ def analyse(run):
     eps_fixed = sum(s[2] for s in fixed) / len(fixed)
     eps_spheres = sum(s[6] for s in fixed) / len(fixed)
     top_fixed = sum(s[3] for s in fixed) / len(fixed)
-    eps_height = 1 - solid_per_area / (top_fixed - plate)
+    surface_fixed = sum(s[7] for s in fixed) / len(fixed)
+    eps_height = 1 - solid_per_area / (surface_fixed - plate)  # H: plate to the bed's surface
+    eps_top = 1 - solid_per_area / (top_fixed - plate)  # H: plate to the highest sphere's top (one sphere sets it)
     acc = [acceleration(dudt, s[4]) for s in fixed]
     vs_bulk = [s[1] / (bulk(s[0], eps_fixed) + a) - 1 for s, a in zip(fixed, acc)]
     vs_height = [s[1] / (bulk(s[0], eps_height) + a) - 1 for s, a in zip(fixed, acc)]
+    vs_top = [s[1] / (bulk(s[0], eps_top) + a) - 1 for s, a in zip(fixed, acc)]
     local = [s[1] / (ergun_local(s[0], s[4]) + a) - 1 for s, a in zip(fixed, acc)]
+    columns = [s[1] / (ergun_columns(s[0], s[8]) + a) - 1 for s, a in zip(fixed, acc)] if lateral else [math.nan]
     # the plateau: the steady bed held at the top velocity, from 0.4 s after the ramp (as experiments
     # measure it: while it lifts, the bed rises as a plug the side walls hold back); a run that ends
     # with the ramp: its last tenth
@@ -200,10 +243,15 @@ def analyse(run):
         "eps_fixed": eps_fixed,
         "eps_fixed_spheres": eps_spheres,
         "eps_fixed_height": eps_height,
+        "eps_fixed_top": eps_top,
         "fixed_vs_ergun": sum(vs_bulk) / len(vs_bulk),
         "fixed_vs_ergun_worst": max(vs_bulk, key=abs),
         "fixed_vs_ergun_height_eps": sum(vs_height) / len(vs_height),
+        "fixed_vs_ergun_height_eps_worst": max(vs_height, key=abs),
+        "fixed_vs_ergun_top_eps": sum(vs_top) / len(vs_top),
         "fixed_vs_ergun_local_eps_worst": max(local, key=abs),
+        "fixed_vs_ergun_columns": sum(columns) / len(columns),
+        "fixed_vs_ergun_columns_worst": max(columns, key=abs),
         "weight_per_area_Pa": weight,
         "plateau_dp_Pa": dp_plateau,
         "plateau_vs_weight": dp_plateau / weight - 1,
@@ -217,10 +265,12 @@ def analyse(run):
         "u_mf_local_ergun_plateau_crossing": u_cross_local,
         "u_mf_wen_yu": u_mf_wen_yu,
         **balance,
+        "bed_surface_fixed": surface_fixed,
         "bed_top_fixed": top_fixed,
+        "bed_surface_end": series[-1][7],
         "bed_top_end": series[-1][3],
         "eps_end": series[-1][2],
-        "_series": (u, dpb, [s[2] for s in series], [s[3] for s in series], eps_fixed, d, mu, rho_f, solid_per_area,
+        "_series": (u, dpb, [s[2] for s in series], [s[7] for s in series], eps_fixed, d, mu, rho_f, solid_per_area,
                     weight, per_length, [s[0] for s in fixed], [ergun_local(s[0], s[4]) + a for s, a in zip(fixed, acc)]),
     }
 
@@ -273,10 +323,10 @@ def plot(results, out, plt):
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     for r in results:
         u, _, eps_u, top, *_ = r["_series"]
-        a1.plot([x * 1e3 for x in u], [t * 1e3 for t in top], label=f"{r['method']} {r['drag']} top")
+        a1.plot([x * 1e3 for x in u], [t * 1e3 for t in top], label=f"{r['method']} {r['drag']} surface")
         a2.plot([x * 1e3 for x in u], eps_u, label=f"{r['method']} {r['drag']}")
     a1.set_xlabel("U (mm/s)")
-    a1.set_ylabel("bed top (mm)")
+    a1.set_ylabel("bed surface (mm)")
     a2.set_xlabel("U (mm/s)")
     a2.set_ylabel("mean fluid fraction of the bed region")
     a1.legend()

@@ -11,8 +11,9 @@
 #   dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho_f (1 - eps) U^2 / (eps^3 d),
 #   plus the ramp's acceleration of the fluid, rho_f dU/dt times the
 #   integral of dz / eps between the levels. At the bed's measured eps (the
-#   bed's own, 1 - V_s / (A H) with H from the plate to the top of the
-#   spheres, monitor "bed"; and the FVM's eps over the interior, monitor
+#   bed's own, 1 - V_s / (A H) with H from the plate to the bed's surface
+#   (monitor "bed", column surface: the solids fraction at half its bulk
+#   value, which one perched sphere cannot move); and the FVM's eps over the interior, monitor
 #   "eps") it is printed, not checked: the dp falls 6% below it (the grid
 #   smears eps over a cell at the bed's top). Checked within 5%: Ergun
 #   integrated over the FVM's own eps along the axis (monitor "axis", 1 mm
@@ -51,6 +52,8 @@ for old, new in [("end_time = 4.6", "end_time = 3.6"),
                  ("cells = [5, 5, 25]", "cells = [2, 2, 25]"),
                  ("from = [0.015, 0.015, 0.0]", "from = [0.006, 0.006, 0.0]"),
                  ("to = [0.015, 0.015, 0.08]", "to = [0.006, 0.006, 0.08]"),
+                 ("from = [0.003, 0.015, 0.0]", "from = [0.003, 0.009, 0.0]"),  # the wall column: in the 2 x 2
+                 ("to = [0.003, 0.015, 0.08]", "to = [0.003, 0.009, 0.08]"),    # cells, every one is a corner
                  ("hi = [0.03, 0.03, 0.0072]", "hi = [0.012, 0.012, 0.0072]")]:
     assert s.count(old) == 1, old
     s = s.replace(old, new)
@@ -84,7 +87,7 @@ def acceleration(row):  # the ramp accelerates the fluid: rho_f dU/dt times the 
     inside = sum(1 / e for e in pts[3:80]) * 1e-3 + 0.5e-3 * (1 / pts[3] + 1 / pts[80])  # level1 .. 0.08
     return rho_f * u_end / (t_end - t_ramp) * (inside + (level2 - 0.08))
 series = [((float(a["t"]) - t_ramp) / (t_end - t_ramp) * u_end, float(a["dp"]) - head, float(b["eps"]), c,
-           float(e["top"]))
+           float(e["surface"]))
           for a, b, c, e in zip(dp, eps, axis, bed) if t_ramp <= float(a["t"]) <= t_end]
 ar = d**3 * rho_f * (rho_s - rho_f) * g / mu**2
 u_wen_yu = (math.sqrt(33.7**2 + 0.0408 * ar) - 33.7) * mu / (rho_f * d)  # Wen and Yu (1966)
