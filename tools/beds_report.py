@@ -166,7 +166,8 @@ def analyse(run):
     times = [float(r["t"]) for r in dp]
     eps, bed, line = rows_at(eps, times), rows_at(bed, times), rows_at(line, times)
     # the wall and corner columns of cells (FVM case, 5 x 5 cells: 9 interior read on the axis, 12 wall, 4 corner)
-    lateral = all(os.path.isfile(os.path.join(run, "monitors", f"axis_{m}.csv")) for m in ("wall", "corner"))
+    lateral = method == "fvm" and case["fvm"]["cells"][:2] == [5, 5] and all(
+        os.path.isfile(os.path.join(run, "monitors", f"axis_{m}.csv")) for m in ("wall", "corner"))
     if lateral:
         wall, corner = (rows_at(monitor(f"axis_{m}"), times) for m in ("wall", "corner"))
     else:
