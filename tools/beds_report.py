@@ -26,8 +26,8 @@ For each run it computes, from published formulas only (not from the code's drag
   "surface": where the solids fraction, over the section and a slab one diameter
   thick, falls to half the bed's bulk value; one perched sphere cannot move it as it
   moves the highest sphere's top, column "top", given beside it); and the fluid
-  method's eps over the bed interior (monitor eps); and integrated over the method's own eps along the
-  axis (monitor "axis"), and over parallel columns of cells (monitors "axis",
+  method's eps over the bed interior (monitor eps); and integrated over the method's
+  own eps along the axis (monitor "axis"), and over parallel columns of cells (monitors "axis",
   "axis_wall", "axis_corner": the 3 x 3 interior, 12 wall and 4 corner columns of the
   5 x 5 grid, which share one dp/dz at each level and carry Ergun's U at their own eps,
   the mean being U: the fluid channels along the looser wall columns), all plus the
