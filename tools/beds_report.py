@@ -364,7 +364,12 @@ def main():
     else:
         plot(results, out, plt)
 
-    keys = [k for k in results[0] if not k.startswith("_")]
+    # every run's columns, in order of first appearance (the SPH runs have no force balance): a run
+    # without a column gets nan
+    keys = list(dict.fromkeys(k for r in results for k in r if not k.startswith("_")))
+    for r in results:
+        for k in keys:
+            r.setdefault(k, math.nan)
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(keys)
