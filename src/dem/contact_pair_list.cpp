@@ -227,6 +227,15 @@ void ContactPairList::build_derived(std::span<const std::int64_t> ids) {
   }
 }
 
+namespace {
+
+// -0 as +0: the two owners of a border pair hold its history negated, so a
+// zero component may carry either sign; the record (and a digest over it)
+// must not depend on whose copy it is. Adding +0 changes nothing else.
+Vec3 without_negative_zero(const Vec3& v) { return Vec3{v.x + 0.0, v.y + 0.0, v.z + 0.0}; }
+
+}  // namespace
+
 ContactRecords ContactPairList::records(const ParticleStore& p) const {
   ContactRecords out;
   const std::size_t n = start_.empty() ? 0 : start_.size() - 1;
@@ -238,13 +247,13 @@ ContactRecords ContactPairList::records(const ParticleStore& p) const {
       const std::int64_t a = p.id[i], b = p.id[partner_[k]];
       const Vec3 h = a < b ? history_[k] : -history_[k];
       const Vec3 s = keep_rolling_ ? (a < b ? rolling_history_[k] : -rolling_history_[k]) : Vec3{};
-      out.pairs.push_back({std::min(a, b), std::max(a, b), h, s});
+      out.pairs.push_back({std::min(a, b), std::max(a, b), without_negative_zero(h), without_negative_zero(s)});
     }
     if (i >= p.owned()) continue;
     for (std::uint32_t c = wall_start_[i]; c < wall_start_[i + 1]; ++c) {
       const Vec3 s = keep_rolling_ ? wall_rolling_history_[c] : Vec3{};
       if (wall_history_[c] == Vec3{} && s == Vec3{}) continue;
-      out.walls.push_back({p.id[i], wall_index_[c], wall_history_[c], s});
+      out.walls.push_back({p.id[i], wall_index_[c], 0, without_negative_zero(wall_history_[c]), without_negative_zero(s)});
     }
   }
   out.sort_unique();

@@ -31,6 +31,7 @@ struct PairRecord {
 struct WallRecord {
   std::int64_t sphere = 0;
   std::uint32_t wall = 0;
+  std::uint32_t unused = 0;  // named padding: the bytes a checkpoint and a message carry are all set
   Vec3 history, rolling;
 };
 struct ContactRecords {

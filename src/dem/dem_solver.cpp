@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "byte_buffer.hpp"
 #include "errors.hpp"
 #include "drag_kick.hpp"
 #include "gravity_ramp.hpp"
@@ -133,12 +134,45 @@ void DemSolver::set_inserter(SphereInserter inserter) {
 
 double DemSolver::gravity_factor() const { return gravity_ramp(time_, settings_.t_damp); }
 
-void DemSolver::rebuild_neighbours() {
+ContactRecords DemSolver::gathered_records() const {
+  ContactRecords all;
+  if (!exchange_) return all;
+  const ContactRecords mine = neighbours_.records(particles_);
+  parallel::ByteWriter out;
+  out.put(static_cast<std::uint64_t>(mine.pairs.size()));
+  for (const auto& r : mine.pairs) out.put(r);
+  out.put(static_cast<std::uint64_t>(mine.walls.size()));
+  for (const auto& r : mine.walls) out.put(r);
+  for (const auto& bytes : exchange_->comm().gather(out.take())) {
+    parallel::ByteReader in(bytes);
+    const auto pairs = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < pairs; ++k) all.pairs.push_back(in.get<PairRecord>());
+    const auto walls = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < walls; ++k) all.walls.push_back(in.get<WallRecord>());
+  }
+  all.sort_unique();
+  return all;
+}
+
+void DemSolver::restore_gathered(ParticleStore spheres, const ContactRecords& records, double time,
+                                 std::uint64_t steps) {
+  if (!exchange_) throw std::logic_error("DemSolver::restore_gathered on one rank");
+  const auto& grid = exchange_->decomposition().grid;
+  std::vector<std::uint8_t> mine(spheres.owned());
+  for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(spheres.position[i]) ? 1 : 0;
+  spheres.keep_owned(mine);
+  particles_ = std::move(spheres);
+  time_ = time;
+  steps_ = steps;
+  rebuild_neighbours(&records);
+}
+
+void DemSolver::rebuild_neighbours(const ContactRecords* carry) {
   const int every = settings_.sort_interval;
   const bool sort = every > 0 && neighbours_.rebuild_count() % static_cast<std::size_t>(every) == 0;
   if (exchange_) {
     // Histories by id from the old list, spheres to their new owners, a new halo.
-    ContactRecords records = neighbours_.records(particles_);
+    ContactRecords records = carry ? *carry : neighbours_.records(particles_);
     particles_.drop_halo();
     exchange_->migrate(particles_, records);
     exchange_->build_halo(particles_);

@@ -91,6 +91,15 @@ class DemSolver {
 
   // Over all ranks (collective in a decomposed run).
   ContactCounts contact_counts() const;
+  // A decomposed run's contact histories from every rank at rank 0 (sorted,
+  // one per contact; empty elsewhere). Collective.
+  ContactRecords gathered_records() const;
+  // Continues a decomposed run from its state as one record, whatever the
+  // rank count it was saved at: `spheres` (all of them, as gather_by_id
+  // gives them), `records` (gathered_records'), the time and step count.
+  // Each rank keeps the spheres of its box; the halo and the pair list are
+  // built again. Collective.
+  void restore_gathered(ParticleStore spheres, const ContactRecords& records, double time, std::uint64_t steps);
   // The rank exchange of a decomposed run, nullptr on one rank.
   const SphereExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
   // What the spheres put on each wall of domain().walls now (wall_loads.hpp).
@@ -126,7 +135,8 @@ class DemSolver {
   // Batched path without clumps (dem_solver_batch.cpp): count steps of dt in
   // one parallel region; with land, the last one ends exactly at final_end.
   void advance_free(int count, double dt, bool land, double final_end);
-  void rebuild_neighbours();
+  // carry: the histories to start from (a restore), else the current list's.
+  void rebuild_neighbours(const ContactRecords* carry = nullptr);
   void rolling_factors();  // of each candidate contact, at a rebuild
   void pour();
   // Contact, gravity and external forces at the current state; with

@@ -88,10 +88,7 @@ RunOutcome run_case(const RunRequest& request) {
   // no data of their own) into a scratch folder removed at the end.
   const ScratchFolder scratch(comm.rank() > 0);
   const fs::path out_path = comm.rank() > 0 ? scratch.path() : requested;
-  if (comm.distributed() && !request.restart.empty())
-    throw InputError(fmt::format("--restart {}: a run over {} ranks cannot restart yet (its checkpoints are not "
-                                 "written); expected a run on one rank",
-                                 request.restart.string(), comm.size()));
+
   const fs::path& restart = request.restart;
   if (!restart.empty() && !fs::exists(restart))
     throw InputError(fmt::format("--restart {}: no such checkpoint file", restart.string()));

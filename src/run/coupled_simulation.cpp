@@ -206,6 +206,7 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   void load(io::CheckpointReader& in) override {
+    if (!fluid_ && dem_->exchange()) return load_gathered_dem_state(in, *dem_);
     if (!fluid_) return load_dem_state(in, *dem_);
     in.tag(fluid_->checkpoint_name());
     time_ = in.value<double>(), steps_ = in.value<std::uint64_t>(), last_dt_ = in.value<double>();

@@ -52,12 +52,60 @@ void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver) {
   out.tag("dem-end");
 }
 
+namespace {
+
+// Spheres of the case over all ranks (collective).
+std::uint64_t gathered_count(const dem::DemSolver& solver) {
+  const auto* exchange = solver.exchange();
+  const std::uint64_t mine = solver.particles().owned();
+  return exchange ? exchange->comm().sum(mine) : mine;
+}
+
+}  // namespace
+
 void save_gathered_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver, const dem::ParticleStore& spheres) {
   out.tag("dem-gathered");
   out.value(solver.time());
   out.value<std::uint64_t>(solver.step_count());
   out.value<std::uint64_t>(spheres.owned());
   const_cast<dem::ParticleStore&>(spheres).visit_sphere_arrays([&](auto& field) { out.array(field); });
+  const dem::ContactRecords records = solver.gathered_records();
+  out.array(records.pairs);
+  out.array(records.walls);
+}
+
+void load_gathered_dem_state(io::CheckpointReader& in, dem::DemSolver& solver) {
+  in.tag("dem-gathered");
+  const auto time = in.value<double>();
+  const auto steps = in.value<std::uint64_t>();
+  const auto count = in.value<std::uint64_t>();
+  dem::ParticleStore spheres;
+  spheres.visit_sphere_arrays([&](auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    field = in.array<T>();
+  });
+  dem::ContactRecords records;
+  records.pairs = in.array<dem::PairRecord>();
+  records.walls = in.array<dem::WallRecord>();
+  if (spheres.position.size() != count)
+    throw InputError(fmt::format("checkpoint: {} spheres in the DEM state, {} announced; expected a checkpoint this "
+                                 "program wrote",
+                                 spheres.position.size(), count));
+  spheres.set_owned(spheres.position.size());
+  spheres.require_consistent(0);
+  if (count != gathered_count(solver))
+    throw InputError(fmt::format("checkpoint: {} spheres, the case has {}; expected a checkpoint of this case",
+                                 count, gathered_count(solver)));
+  for (std::size_t i = 1; i < spheres.owned(); ++i)
+    if (!(spheres.id[i - 1] < spheres.id[i]))
+      throw InputError("checkpoint: the DEM spheres are not ordered by id; expected a checkpoint this program wrote");
+  for (const auto& r : records.walls)
+    if (r.wall >= solver.domain().walls.size())
+      throw InputError("checkpoint: a contact with a wall beyond the walls; expected a checkpoint this program wrote");
+  if (!(time >= 0.0) || !std::isfinite(time))
+    throw InputError("checkpoint: a DEM time that is not a finite, non-negative number");
+  records.sort_unique();
+  solver.restore_gathered(std::move(spheres), records, time, steps);
 }
 
 void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver) {
@@ -178,6 +226,12 @@ void dem_results(const dem::DemSolver& solver, const dem::ParticleStore& spheres
   results["contact_model"] = model.normal_name + " + " + model.damping_name + " + " + model.tangential_name;
   results["neighbour_list_builds"] = solver.neighbours().rebuild_count();
   results["dem_steps"] = solver.step_count();
+  if (const dem::SphereExchange* exchange = solver.exchange()) {  // collective
+    const auto& p = solver.particles();
+    results["halo_spheres"] = exchange->comm().sum(std::uint64_t{p.size() - p.owned()});
+    results["halo_exchanges_per_step"] = exchange->halo_messages();  // of rank 0, each a send and a receive
+    results["largest_rank_spheres"] = exchange->comm().max(static_cast<double>(p.owned()));
+  }
 }
 
 

@@ -19,11 +19,14 @@ namespace laden::run {
 // more: the spheres poured so far).
 void save_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver);
 void load_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
-// A decomposed run's DEM state as one rank-independent record: time, steps
-// and every sphere's arrays by id (`spheres`: gather_by_id's). What its
-// state digest is taken over; not read back (a restart over ranks is not
-// there yet).
+// A decomposed run's DEM state as one record that does not depend on the
+// rank count: time, steps, every sphere's arrays by id (`spheres`:
+// gather_by_id's) and the contact histories by id. Collective (the
+// histories are gathered); rank 0's writer holds the state. load reads it
+// on every rank, at any rank count: InputError when it does not hang
+// together.
 void save_gathered_dem_state(io::CheckpointWriter& out, const dem::DemSolver& solver, const dem::ParticleStore& spheres);
+void load_gathered_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
 
 // The spheres as a CSV that [[solids.file]] reads back (sphere_file.hpp):
 // id,x,y,z,d,vx,vy,vz,density, by id, every number with 17 significant

@@ -169,13 +169,6 @@ class RunLoop {
   }
 
   void write_checkpoint() {
-    if (options_.comm.distributed()) {
-      if (!checkpoint_note_)
-        out_.log(fmt::format("no checkpoints: a run over {} ranks does not write them yet", options_.comm.size()),
-                 !options_.quiet);
-      checkpoint_note_ = true;
-      return;
-    }
     io::CheckpointWriter writer(out_.file("checkpoint.bin"), case_identity(config_));
     writer.tag("laden-checkpoint");
     writer.text(options_.case_name);
@@ -343,7 +336,6 @@ class RunLoop {
   double progress_interval_ = 2.0;
   int frame_ = 0;
   std::string digest_;
-  bool checkpoint_note_ = false;
   std::optional<double> checkpoint_time_;  // of the last checkpoint written
   std::optional<std::uint64_t> checkpoint_step_;
   static constexpr int max_logged_warnings = 20;

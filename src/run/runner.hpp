@@ -23,8 +23,8 @@ struct RunOptions {
   // null, the run loop installs its own.
   const InterruptWatch* interrupts = nullptr;
   // The ranks of an MPI run: every rank runs the loop, in step, and agrees
-  // each step on a signal; rank 0 writes the files. A run over more than one
-  // rank writes no checkpoint yet (its state is spread over the ranks).
+  // each step on a signal; rank 0 writes the files (its checkpoint holds
+  // every rank's state, gathered).
   parallel::Communicator comm;
   std::array<int, 3> processors{1, 1, 1};
 };

@@ -88,6 +88,49 @@ check_family() {  # label, case file
 check_family hooke "$work/bed.toml"
 check_family hertz "$work/hertz.toml"
 
+# A checkpoint over ranks holds every rank's state by id: a run stopped at
+# T on 2 ranks and continued on 1, 3 or 4 ranks ends where the straight run
+# does (the rebuild at the restart changes no bits: sums run by id).
+check_restart() {  # label, case file
+  local label=$1 case_file=$2 before=$failures
+  # The same checkpoint times in every run: a step lands on each of them.
+  local every=(--set case.checkpoint_interval=0.02)
+  run_case "$label.straight" mpi 2 "$laden" run "$case_file" "${every[@]}"
+  run_case "$label.to_T" mpi 2 "$laden" run "$case_file" --set case.end_time=0.02 "${every[@]}"
+  local straight; straight=$(digest "$work/$label.straight")
+  for n in 1 3 4; do
+    run_case "$label.resumed$n" mpi "$n" "$laden" run "$case_file" --restart "$work/$label.to_T/checkpoint.bin" "${every[@]}"
+    local d; d=$(digest "$work/$label.resumed$n")
+    if [ -z "$d" ] || [ "$d" != "$straight" ]; then
+      echo "FAIL $label: stopped on 2 ranks and resumed on $n ends at $d, the straight run at $straight"; failures=$((failures+1))
+    fi
+  done
+  [ $failures -eq $before ] && echo "ok   $label: stopped at T on 2 ranks, resumed on 1, 3, 4 ranks: digest $straight"
+}
+check_restart hooke "$work/bed.toml"
+check_restart hertz "$work/hertz.toml"
+
+# A numerical failure on one rank stops every rank: a sphere shot through the
+# lid leaves the domain on the upper rank of a 1 x 1 x 2 grid. Exit 3 from
+# the run (no rank waits: a time limit catches a hang), the summary names the
+# sphere, and the checkpoint of the start is there to restart from.
+cp "$work/bed.toml" "$work/shot.toml"
+cat >> "$work/shot.toml" <<'CASE'
+[[solids.spheres]]
+position = [0.032, 0.032, 0.055]
+velocity = [0.0, 0.0, 600.0]
+CASE
+timeout 120 mpirun --oversubscribe -np 2 "$laden" run "$work/shot.toml" --set "parallel.processors=[1,1,2]" --out "$work/shot" > "$work/shot.log" 2>&1
+rc=$?
+if [ $rc -ne 3 ]; then
+  echo "FAIL shot: exit $rc (expected 3; 124 is a hang)"; tail -5 "$work/shot.log"; failures=$((failures+1))
+elif ! grep -q '"status": "failed"' "$work/shot/summary.json" || ! grep -q 'left the domain' "$work/shot/summary.json" \
+     || [ ! -s "$work/shot/checkpoint.bin" ]; then
+  echo "FAIL shot: no failed summary naming the sphere, or no checkpoint"; failures=$((failures+1))
+else
+  echo "ok   shot: exit 3 on every rank, $(grep -o '"reason": "[^"]*' "$work/shot/summary.json" | cut -c12-90)"
+fi
+
 # The digest can fail: other physics end elsewhere.
 run_case other mpi 2 "$laden" run "$work/bed.toml" --set dem.friction=0.3
 other=$(digest "$work/other"); same=$(digest "$work/hooke.np2.0x0x0")
