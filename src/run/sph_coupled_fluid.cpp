@@ -47,7 +47,14 @@ class SphCoupledFluid final : public CoupledFluid {
           config.fail("coupling.fluid_gravity_time", "0 when a wall faces along fluid.gravity (wall " + w.name + ")");
       case_.parameters.rates.gravity = Vec3{};
     }
-    sph::FluidParticles fluid = settings_.fraction_matched_fill
+    // sph.packing.steps > 0: the packed fill of sph_case_from_config (the
+    // coupled fill below is the lattice again); it has no block regions of
+    // reduced spacing, so blocks with a fraction-matched fill do not pack.
+    const bool packed = config.integer("sph.packing.steps") > 0;
+    if (packed && settings_.fraction_matched_fill && !config.tables("solids.blocks").empty())
+      config.fail("sph.packing.steps", "0 with [[solids.blocks]] and coupling.fraction_matched_fill = true (the "
+                                       "packing relaxes the uniform fill, not the blocks' fraction-matched regions)");
+    sph::FluidParticles fluid = settings_.fraction_matched_fill && !packed
                                     ? coupled_fluid_fill(config, domain, case_, CoupledFillOptions{true, 0.0})
                                     : std::move(case_.particles);
     case_.particles = sph::FluidParticles{};

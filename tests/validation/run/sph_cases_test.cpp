@@ -152,20 +152,24 @@ TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
   EXPECT_NE(r.output.find("fluid particle"), std::string::npos) << r.output;
 }
 
-// Issue 13: water at rest in the single-particle container (Wendland C2,
-// delta-SPH 0.1, dx = 8 mm, h = 12 mm, the case's 0.3 s of settling) stays
-// at rest. On the simple cubic start lattice it does not: under a positive
-// pressure the lattice's long transverse waves have a negative stiffness
-// (docs/sph.md), and the columns along the walls slide (rms 1.55 mm/s with
-// the ghosts, 1.21 mm/s with adami at 1.2 s). The fluid is packed before
-// t = 0 (sph.packing.*, src/run/sph_packing.hpp) into a stable arrangement.
-// Threshold: 1% of the 2 mm sphere's terminal velocity (0.07 m/s), what a
-// one-way settling test in this fluid needs.
+// Issue 13: water at rest in the single-particle container stays at rest:
+// its rms velocity 1.2 s after the start is below 0.7 mm/s, 1% of the 2 mm
+// sphere's terminal velocity (the issue's threshold). The case file's fluid
+// (Wendland C2, artificial viscosity 0.05, its 0.3 s of settling, its packing
+// sph.packing.steps) with the one-way runs' delta-SPH 0.1, at dx = 8 mm,
+// h = 12 mm (the quick tier's fluid): the case file's dx = 5.33 mm takes
+// 85-95 s per run on one thread, too long for the suite (measured there:
+// 0.64 mm/s with the ghosts, docs/sph.md). On the simple cubic start lattice
+// the fluid is not still: under a positive pressure the lattice's long
+// transverse waves have a negative stiffness (docs/sph.md), and the columns
+// along the walls slide (rms 1.55 mm/s with the ghosts, 1.21 mm/s with adami
+// at 1.2 s); the packing (src/run/sph_packing.hpp) starts it on a stable
+// arrangement.
 static double rms_velocity_of_fluid_at_rest(const std::string& wall_model) {
   const CaseRun r = run_case("single_particle", "single_particle_fluid_only_" + wall_model,
                              {"solids.spheres=[]", "sph.spacing=0.008", "sph.smoothing_length=0.012",
                               "sph.density_diffusion=0.1", "case.end_time=1.2", "case.output_interval=0.0",
-                              "sph.packing.steps=5000", "sph.wall.model=\"" + wall_model + "\""});
+                              "sph.wall.model=\"" + wall_model + "\""});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::ifstream series(r.out / "series.csv");
   std::string line, last;
@@ -182,10 +186,12 @@ static double rms_velocity_of_fluid_at_rest(const std::string& wall_model) {
   return rms;
 }
 
+constexpr double still_rms_velocity = 0.7e-3;  // m/s, issue 13: 1% of the 2 mm sphere's terminal velocity
+
 TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillGhostWalls) {
-  EXPECT_LT(rms_velocity_of_fluid_at_rest("ghost"), 0.01 * 0.07);
+  EXPECT_LT(rms_velocity_of_fluid_at_rest("ghost"), still_rms_velocity);
 }
 
 TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillAdamiWalls) {
-  EXPECT_LT(rms_velocity_of_fluid_at_rest("adami"), 0.01 * 0.07);
+  EXPECT_LT(rms_velocity_of_fluid_at_rest("adami"), still_rms_velocity);
 }
