@@ -8,6 +8,7 @@
 // plus bit-exact restart and the exit codes of bad input and unstable runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -194,4 +195,43 @@ TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillGhostWalls)
 
 TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillAdamiWalls) {
   EXPECT_LT(rms_velocity_of_fluid_at_rest("adami"), still_rms_velocity);
+}
+
+// The coupled SPH fluid starts from the packed fill too (issue 13): once the
+// coupled set-up rebuilt the lattice, so a one-way sphere fell through an
+// unpacked fluid whatever sph.packing.steps said (+3.6% off the force balance
+// at d = 2 mm, reduced). The first frame of a coupled run holds the same
+// positions as the fluid-only run of the case, and not the lattice's.
+static std::vector<double> first_frame_fluid_positions(const std::string& out_name, std::vector<std::string> sets) {
+  for (const char* s : {"sph.spacing=0.008", "sph.smoothing_length=0.012", "case.end_time=0.002",
+                        "case.output_interval=0.0", "case.vtk_format=\"ascii\"", "sph.settling.duration=0.001",
+                        "coupling.release_time=0.001", "coupling.mode=\"one-way\""})
+    sets.push_back(s);
+  const CaseRun r = run_case("single_particle", out_name, sets);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string vtp = bytes(r.out / "vtk" / "fluid_000000.vtp");
+  const auto points = vtp.find("<Points>");
+  EXPECT_NE(points, std::string::npos) << out_name;
+  if (points == std::string::npos) return {};
+  const auto begin = vtp.find('>', vtp.find("<DataArray", points)) + 1, end = vtp.find("</DataArray>", begin);
+  std::stringstream text(vtp.substr(begin, end - begin));
+  std::vector<double> xyz;
+  for (double v; text >> v;) xyz.push_back(v);
+  return xyz;
+}
+
+TEST(SphPaperCases, CoupledFluidStartsFromThePackedFill) {
+  const auto coupled = first_frame_fluid_positions("packed_coupled", {"sph.packing.steps=50"});
+  const auto alone = first_frame_fluid_positions("packed_alone", {"sph.packing.steps=50", "solids.spheres=[]"});
+  const auto lattice = first_frame_fluid_positions("lattice_coupled", {"sph.packing.steps=0"});
+  ASSERT_FALSE(coupled.empty());
+  ASSERT_EQ(coupled.size(), alone.size());
+  ASSERT_EQ(coupled.size(), lattice.size());
+  double from_alone = 0.0, from_lattice = 0.0;
+  for (std::size_t k = 0; k < coupled.size(); ++k) {
+    from_alone = std::max(from_alone, std::abs(coupled[k] - alone[k]));
+    from_lattice = std::max(from_lattice, std::abs(coupled[k] - lattice[k]));
+  }
+  EXPECT_EQ(from_alone, 0.0);
+  EXPECT_GT(from_lattice, 0.01 * 0.008);  // the packing's jitter alone is 0.05 dx
 }
