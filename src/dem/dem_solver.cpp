@@ -358,9 +358,11 @@ void DemSolver::advance_step(double dt, double t_end) {
       [](Moved a, Moved b) { return Moved{std::max(a.max_speed2, b.max_speed2), a.bad | b.bad}; });
   time_ = t_end;
   ++steps_;
-  if (exchange_) {
-    moved.max_speed2 = exchange_->comm().max(moved.max_speed2);
-    moved.bad = exchange_->comm().any(moved.bad != 0) ? 1 : 0;
+  if (exchange_) {  // one message for both
+    double both[2] = {moved.max_speed2, moved.bad ? 1.0 : 0.0};
+    exchange_->comm().max(both, 2);
+    moved.max_speed2 = both[0];
+    moved.bad = both[1] > 0.0 ? 1 : 0;
   }
   if (moved.bad)
     agree_on_failure([&] {

@@ -1,6 +1,7 @@
 #include "sphere_exchange.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -118,21 +119,25 @@ void SphereExchange::build_halo(ParticleStore& p) {
 }
 
 void SphereExchange::update_halo(ParticleStore& p) const {
+  constexpr std::size_t per_sphere = 3 * sizeof(Vec3);  // position, velocity, angular velocity
   for (const Swap& swap : swaps_) {
-    ByteWriter out;
+    // Both sides know the counts from the halo build: one message each way.
+    out_.resize(swap.to >= 0 ? swap.send.size() * per_sphere : 0);
+    char* o = out_.data();
     for (std::uint32_t i : swap.send) {
-      out.put(p.position[i]);
-      out.put(p.velocity[i]);
-      out.put(p.angular_velocity[i]);
+      for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+        std::memcpy(o, v, sizeof(Vec3));
+        o += sizeof(Vec3);
+      }
     }
-    const std::vector<char> in_bytes = d_.comm.exchange(swap.to, out.take(), swap.from);
-    if (swap.count == 0) continue;
-    ByteReader in(in_bytes);
-    for (std::size_t k = swap.first; k < swap.first + swap.count; ++k) {
-      p.position[k] = in.get<Vec3>();
-      p.velocity[k] = in.get<Vec3>();
-      p.angular_velocity[k] = in.get<Vec3>();
-    }
+    in_.resize(swap.count * per_sphere);
+    d_.comm.exchange(swap.to, out_, swap.from, in_);
+    const char* r = in_.data();
+    for (std::size_t k = swap.first; k < swap.first + swap.count; ++k)
+      for (Vec3* v : {&p.position[k], &p.velocity[k], &p.angular_velocity[k]}) {
+        std::memcpy(v, r, sizeof(Vec3));
+        r += sizeof(Vec3);
+      }
   }
 }
 

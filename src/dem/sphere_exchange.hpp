@@ -61,6 +61,7 @@ class SphereExchange {
   Decomposition d_;
   double reach_;
   std::vector<Swap> swaps_;
+  mutable std::vector<char> out_, in_;  // update_halo's buffers, kept between steps
 };
 
 // All owned spheres of every rank at rank 0, ordered by id, owned (empty

@@ -42,6 +42,22 @@ double Communicator::max(double local) const {
   return out;
 }
 
+void Communicator::max(double* values, int count) const {
+  if (!mpi_) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "allreduce");
+}
+
+void Communicator::exchange(int to, const std::vector<char>& out, int from, std::vector<char>& in) const {
+  if (!mpi_ || (to == rank_ && from == rank_)) {
+    if (from >= 0) in = out;
+    return;
+  }
+  check(MPI_Sendrecv(out.data(), count_of(out.size()), MPI_CHAR, to < 0 ? MPI_PROC_NULL : to, 13, in.data(),
+                     count_of(in.size()), MPI_CHAR, from < 0 ? MPI_PROC_NULL : from, 13, MPI_COMM_WORLD,
+                     MPI_STATUS_IGNORE),
+        "sendrecv");
+}
+
 double Communicator::sum(double local) const {
   if (!mpi_) return local;
   double out = 0.0;

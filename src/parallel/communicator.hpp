@@ -21,6 +21,8 @@ class Communicator {
   bool mpi() const { return mpi_; }  // started under mpirun (also at one rank)
 
   double max(double local) const;
+  // Element-wise maximum over the ranks, in place (one message for several values).
+  void max(double* values, int count) const;
   double sum(double local) const;
   std::uint64_t sum(std::uint64_t local) const;
   bool any(bool local) const;
@@ -31,6 +33,9 @@ class Communicator {
   // this rank: then the bytes are copied; -1: no such rank, nothing sent or
   // received).
   std::vector<char> exchange(int to, const std::vector<char>& out, int from) const;
+  // The same with both sizes known to both sides (one message, no size
+  // exchange): `in` must hold exactly what `from` sends.
+  void exchange(int to, const std::vector<char>& out, int from, std::vector<char>& in) const;
   // Every rank's bytes at rank 0, in rank order (empty elsewhere).
   std::vector<std::vector<char>> gather(const std::vector<char>& local) const;
   // Rank 0's bytes on every rank.

@@ -90,7 +90,7 @@ class RunLoop {
       bool frame_now = false;
       const double end = sim_.end_time();
       while (sim_.time() < end - 1e-12 * end && !sim_.done()) {
-        if (options_.comm.any(interrupts_.received() != 0)) return interrupted(start);
+        if (signal_agreed()) return interrupted(start);
         sim_.advance();
         if (!std::isfinite(sim_.time()))
           throw NumericalError(fmt::format("simulated time became {} at step {}", sim_.time(), sim_.step_count()));
@@ -139,6 +139,15 @@ class RunLoop {
   }
 
  private:
+  // A signal: on one rank, checked before every step; over ranks, they agree
+  // on it every signal_check_steps steps (a collective each step would cost a
+  // message per DEM step), all at the same step.
+  bool signal_agreed() const {
+    if (!options_.comm.distributed()) return interrupts_.received() != 0;
+    if (sim_.step_count() % signal_check_steps != 0) return false;
+    return options_.comm.any(interrupts_.received() != 0);
+  }
+
   void announce_next_checkpoint() {
     const double t = checkpoints_.next * checkpoints_.interval;
     if (checkpoints_.interval > 0 && t < sim_.end_time()) sim_.schedule_stop(t);
@@ -339,6 +348,7 @@ class RunLoop {
   std::optional<double> checkpoint_time_;  // of the last checkpoint written
   std::optional<std::uint64_t> checkpoint_step_;
   static constexpr int max_logged_warnings = 20;
+  static constexpr std::uint64_t signal_check_steps = 64;
   std::uint64_t unconverged_seen_ = 0;
   int unconverged_warnings_ = 0;
   std::unique_ptr<io::CsvWriter> series_file_;
