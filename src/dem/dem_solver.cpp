@@ -12,6 +12,7 @@
 #include "errors.hpp"
 #include "drag_kick.hpp"
 #include "gravity_ramp.hpp"
+#include "load_balance.hpp"
 #include "parallel_chunks.hpp"
 #include "periodic_box.hpp"
 #include "step_kernels.hpp"
@@ -44,7 +45,11 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
     check_decomposition(*decomposition);
     double max_radius = 0.0;
     for (std::size_t i = 0; i < particles_.owned(); ++i) max_radius = std::max(max_radius, particles_.radius[i]);
-    exchange_.emplace(std::move(*decomposition), 2.0 * max_radius + settings_.skin);
+    balance_interval_ = decomposition->balance_interval;
+    const double reach = 2.0 * max_radius + settings_.skin;
+    for (int a = 0; a < 3; ++a)
+      min_box_width_[a] = domain_.periodic[a] && decomposition->grid.counts()[a] == 2 ? 2.0 * reach : reach;
+    exchange_.emplace(std::move(*decomposition), reach);
     const auto& grid = exchange_->decomposition().grid;
     std::vector<std::uint8_t> mine(particles_.owned());
     for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(particles_.position[i]) ? 1 : 0;
@@ -125,6 +130,17 @@ WallLoads DemSolver::wall_loads() const {
   return loads;
 }
 
+void DemSolver::measure_balance() {
+  const auto start = neighbours_.contact_start();
+  double work = static_cast<double>(particles_.owned());
+  if (start.size() > particles_.owned()) work += start[particles_.owned()];  // contact entries of owned spheres
+  const double ratio = work_imbalance(exchange_->comm(), work);
+  if (balance_.measured == 0) balance_.first = ratio;
+  balance_.last = ratio;
+  balance_.largest = balance_.measured == 0 ? ratio : std::max(balance_.largest, ratio);
+  ++balance_.measured;
+}
+
 void DemSolver::set_inserter(SphereInserter inserter) {
   if (exchange_)
     throw InputError(fmt::format("parallel: pouring ([[solids.insert]] with a rate) runs on one rank; got {} ranks",
@@ -173,10 +189,22 @@ void DemSolver::rebuild_neighbours(const ContactRecords* carry) {
   if (exchange_) {
     // Histories by id from the old list, spheres to their new owners, a new halo.
     ContactRecords records = carry ? *carry : neighbours_.records(particles_);
+    if (balance_interval_ > 0 && (balance_.balances == 0 || steps_ >= last_balance_step_ + balance_interval_)) {
+      // The work of each owned sphere from the list about to be replaced.
+      const auto start = neighbours_.contact_start();
+      std::vector<double> work(particles_.owned(), 1.0);
+      if (start.size() > particles_.owned())
+        for (std::size_t i = 0; i < work.size(); ++i) work[i] += start[i + 1] - start[i];
+      balance_cuts(exchange_->grid(), exchange_->comm(),
+                   std::span<const Vec3>(particles_.position.data(), particles_.owned()), work, min_box_width_);
+      last_balance_step_ = steps_;
+      ++balance_.balances;
+    }
     particles_.drop_halo();
     exchange_->migrate(particles_, records);
     exchange_->build_halo(particles_);
     neighbours_.rebuild_distributed(particles_, records);
+    measure_balance();
   } else {
     neighbours_.rebuild(particles_, sort);
     if (sort) clumps_.remap(neighbours_.old_to_new());

@@ -102,6 +102,7 @@ class DemSolver {
   void restore_gathered(ParticleStore spheres, const ContactRecords& records, double time, std::uint64_t steps);
   // The rank exchange of a decomposed run, nullptr on one rank.
   const SphereExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
+  const BalanceRecord& balance_record() const { return balance_; }
   // What the spheres put on each wall of domain().walls now (wall_loads.hpp).
   // Over all ranks (collective in a decomposed run).
   WallLoads wall_loads() const;
@@ -170,6 +171,10 @@ class DemSolver {
   std::vector<double> wall_mu_;
   std::optional<SphereInserter> inserter_;
   std::optional<SphereExchange> exchange_;
+  std::uint64_t balance_interval_ = 0, last_balance_step_ = 0;
+  std::array<double, 3> min_box_width_{};  // of the rank grid's boxes (check_decomposition)
+  BalanceRecord balance_;
+  void measure_balance();
   bool any_periodic_ = false;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

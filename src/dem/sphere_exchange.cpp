@@ -30,16 +30,39 @@ void unpack_sphere(ParticleStore& p, ByteReader& in) {
 SphereExchange::SphereExchange(Decomposition decomposition, double reach) : d_(std::move(decomposition)), reach_(reach) {}
 
 void SphereExchange::migrate(ParticleStore& p, ContactRecords& records) const {
+  // Rounds of one step along each axis towards the owner, until every sphere
+  // is home: one round after a neighbour rebuild (spheres move less than a
+  // box), more after a load balance moved the cut planes far.
+  for (int round = 0;; ++round) {
+    bool misplaced = false;
+    for (std::size_t i = 0; i < p.owned() && !misplaced; ++i) misplaced = !d_.grid.owns(p.position[i]);
+    if (!d_.comm.any(misplaced)) return;
+    if (round > 3 * (d_.grid.counts()[0] + d_.grid.counts()[1] + d_.grid.counts()[2]))
+      throw std::logic_error("SphereExchange::migrate: spheres do not reach their owners");
+    migrate_one_box(p, records);
+  }
+}
+
+// Which way along a axis sphere coordinate `cell` lies from `mine`: -1, 0 or
+// +1 (the shorter way round on a periodic axis).
+static int direction(int cell, int mine, int count, bool periodic) {
+  if (cell == mine) return 0;
+  if (!periodic) return cell < mine ? -1 : 1;
+  const int ahead = ((cell - mine) % count + count) % count;
+  return ahead <= count / 2 ? 1 : -1;
+}
+
+void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) const {
   const auto& grid = d_.grid;
   if (p.size() != p.owned()) throw std::logic_error("SphereExchange::migrate with halo copies in the store");
   for (int axis = 0; axis < 3; ++axis) {
     const int n_axis = grid.counts()[axis];
     if (n_axis == 1) continue;
     const int mine = grid.coordinate(axis);
+    const bool periodic = grid.periodic(axis);
     for (int side : {-1, 1}) {
       const int to = grid.neighbour(axis, side), from = grid.neighbour(axis, -side);
-      const int target = (mine + side + n_axis) % n_axis;
-      // Spheres whose cell along this axis is the neighbour's on this side.
+      // Spheres whose owner lies on this side along this axis.
       std::vector<std::uint8_t> keep(p.owned(), 1);
       std::vector<std::int64_t> leaving;
       ByteWriter out;
@@ -47,7 +70,7 @@ void SphereExchange::migrate(ParticleStore& p, ContactRecords& records) const {
       for (std::size_t i = 0; i < p.owned(); ++i) {
         const double x = axis == 0 ? p.position[i].x : axis == 1 ? p.position[i].y : p.position[i].z;
         const int cell = grid.cell_of(x, axis);
-        if (cell == mine || to < 0 || cell != target) continue;
+        if (to < 0 || direction(cell, mine, n_axis, periodic) != side) continue;
         keep[i] = 0;
         leaving.push_back(p.id[i]);
         ++count;

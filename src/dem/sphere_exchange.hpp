@@ -31,6 +31,16 @@ namespace laden::dem {
 struct Decomposition {
   parallel::Communicator comm;
   parallel::RankGrid grid;
+  // Steps between load balances (load_balance.hpp), checked at neighbour
+  // rebuilds; 0: the cut planes stay where they start.
+  std::uint64_t balance_interval = 0;
+};
+
+// How even the work was over the run (work: 1 + candidate pairs per sphere,
+// measured at each neighbour rebuild).
+struct BalanceRecord {
+  double largest = 1.0, last = 1.0, first = 1.0;  // largest rank's work over the mean
+  std::uint64_t measured = 0, balances = 0;
 };
 
 class SphereExchange {
@@ -45,6 +55,8 @@ class SphereExchange {
   // with the records of its contacts, and takes in those that arrive. The
   // store must hold no halo. records: this rank's, merged with the arrivals'.
   void migrate(ParticleStore& p, ContactRecords& records) const;
+  // The rank grid, whose cut planes a load balance moves.
+  parallel::RankGrid& grid() { return d_.grid; }
   // Drops the halo and builds it again from the current positions.
   void build_halo(ParticleStore& p);
   // New positions, velocities and angular velocities of the halo copies.
@@ -58,6 +70,8 @@ class SphereExchange {
     std::vector<std::uint32_t> send;  // indices sent
     std::size_t first = 0, count = 0; // where the received copies lie
   };
+  void migrate_one_box(ParticleStore& p, ContactRecords& records) const;
+
   Decomposition d_;
   double reach_;
   std::vector<Swap> swaps_;

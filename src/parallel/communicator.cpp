@@ -65,6 +65,11 @@ double Communicator::sum(double local) const {
   return out;
 }
 
+void Communicator::sum(double* values, int count) const {
+  if (!mpi_) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "allreduce");
+}
+
 std::uint64_t Communicator::sum(std::uint64_t local) const {
   if (!mpi_) return local;
   std::uint64_t out = 0;

@@ -25,6 +25,7 @@ class Communicator {
   void max(double* values, int count) const;
   double sum(double local) const;
   std::uint64_t sum(std::uint64_t local) const;
+  void sum(double* values, int count) const;  // element-wise, in place
   bool any(bool local) const;
   // The message of the lowest rank that has one (empty on every rank when none has).
   std::string first_message(const std::string& local) const;

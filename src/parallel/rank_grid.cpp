@@ -15,6 +15,26 @@ RankGrid::RankGrid(std::array<int, 3> counts, Vec3 lo, Vec3 hi, std::array<bool,
   coords_[0] = rank % counts_[0];
   coords_[1] = (rank / counts_[0]) % counts_[1];
   coords_[2] = rank / (counts_[0] * counts_[1]);
+  for (int a = 0; a < 3; ++a) {
+    cuts_[a].resize(static_cast<std::size_t>(counts_[a]) + 1);
+    for (int k = 0; k <= counts_[a]; ++k)
+      cuts_[a][static_cast<std::size_t>(k)] =
+          k == counts_[a] ? hi_[a] : lo_[a] + (hi_[a] - lo_[a]) / counts_[a] * k;
+  }
+}
+
+double RankGrid::width(int axis) const {
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < cuts_[axis].size(); ++k)
+    narrowest = std::min(narrowest, cuts_[axis][k + 1] - cuts_[axis][k]);
+  return narrowest;
+}
+
+void RankGrid::set_cuts(int axis, std::vector<double> cuts) {
+  if (cuts.size() != cuts_[axis].size() || cuts.front() != lo_[axis] || cuts.back() != hi_[axis] ||
+      !std::is_sorted(cuts.begin(), cuts.end()))
+    throw std::invalid_argument("RankGrid::set_cuts: cut planes from lo to hi, increasing, one per boundary");
+  cuts_[axis] = std::move(cuts);
 }
 
 std::array<int, 3> RankGrid::choose(int ranks, Vec3 lo, Vec3 hi, int dimension) {
@@ -48,16 +68,16 @@ int RankGrid::neighbour(int axis, int side) const {
   return rank_of(c);
 }
 
-double RankGrid::box_lo(int axis) const { return lo_[axis] + width(axis) * coords_[axis]; }
-double RankGrid::box_hi(int axis) const {
-  return coords_[axis] + 1 == counts_[axis] ? hi_[axis] : lo_[axis] + width(axis) * (coords_[axis] + 1);
-}
+double RankGrid::box_lo(int axis) const { return cuts_[axis][static_cast<std::size_t>(coords_[axis])]; }
+double RankGrid::box_hi(int axis) const { return cuts_[axis][static_cast<std::size_t>(coords_[axis]) + 1]; }
 
 int RankGrid::cell_of(double x, int axis) const {
   if (counts_[axis] == 1) return 0;
-  const double f = std::floor((x - lo_[axis]) / width(axis));
-  if (!(f >= 0.0)) return 0;  // also NaN
-  return std::min(counts_[axis] - 1, static_cast<int>(f));
+  if (!(x >= cuts_[axis][1])) return 0;  // also NaN
+  // The last cut k with cuts[k] <= x, among the inner ones.
+  const auto& c = cuts_[axis];
+  const auto it = std::upper_bound(c.begin() + 1, c.end() - 1, x);
+  return static_cast<int>(it - c.begin()) - 1;
 }
 
 int RankGrid::owner_of(const Vec3& x) const { return rank_of({cell_of(x.x, 0), cell_of(x.y, 1), cell_of(x.z, 2)}); }

@@ -1,9 +1,12 @@
 // The ranks as a Cartesian grid of boxes over the domain (LAMMPS's
-// `processors`): px x py x pz sub-domains of equal size, rank = ix + px (iy +
-// py iz). Given, or chosen for N ranks as the factorisation with the least
-// sub-domain surface (the halo a rank exchanges), as LAMMPS chooses it.
+// `processors`): px x py x pz sub-domains, rank = ix + px (iy + py iz).
+// Given, or chosen for N ranks as the factorisation with the least
+// sub-domain surface (the halo a rank exchanges), as LAMMPS chooses it. The
+// cut planes start evenly spaced; a load balance may move them along each
+// axis (LAMMPS's `balance shift`), the grid's topology staying the same.
 #pragma once
 #include <array>
+#include <vector>
 
 #include "vec3.hpp"
 
@@ -23,11 +26,17 @@ class RankGrid {
   int ranks() const { return counts_[0] * counts_[1] * counts_[2]; }
   int rank() const { return rank_; }
   int coordinate(int axis) const { return coords_[axis]; }
+  bool periodic(int axis) const { return periodic_[axis]; }
   // The rank next to this one along axis, side -1 or +1 (wrapping on a
   // periodic axis); -1 beyond a non-periodic side.
   int neighbour(int axis, int side) const;
-  // Width of a sub-domain along axis, and this rank's box.
-  double width(int axis) const { return (hi_[axis] - lo_[axis]) / counts_[axis]; }
+  // The narrowest sub-domain along axis, and this rank's box.
+  double width(int axis) const;
+  // The cut planes along axis: counts()[axis] + 1 of them, from lo to hi.
+  const std::vector<double>& cuts(int axis) const { return cuts_[axis]; }
+  // Moves the inner cut planes (InputError-free: the caller keeps them
+  // increasing; std::invalid_argument otherwise).
+  void set_cuts(int axis, std::vector<double> cuts);
   double box_lo(int axis) const;
   double box_hi(int axis) const;
   // Cell of the grid (along one axis) that owns coordinate x; positions
@@ -41,6 +50,8 @@ class RankGrid {
 
   std::array<int, 3> counts_{1, 1, 1}, coords_{0, 0, 0};
   std::array<double, 3> lo_{0, 0, 0}, hi_{1, 1, 1};
+  std::array<std::vector<double>, 3> cuts_{std::vector<double>{0.0, 1.0}, std::vector<double>{0.0, 1.0},
+                                           std::vector<double>{0.0, 1.0}};
   std::array<bool, 3> periodic_{false, false, false};
   int rank_ = 0;
 };

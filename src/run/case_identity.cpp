@@ -18,6 +18,7 @@ const std::vector<std::string>& run_control_keys() {
       "case.vtk_format",
       "coupling.analysis.end_at_clearance",
       "dem.max_contacts",
+      "parallel.balance_interval",
       "parallel.processors",
       "fvm.divergence_courant",
       "fvm.max_unconverged_solves",

@@ -231,6 +231,9 @@ void dem_results(const dem::DemSolver& solver, const dem::ParticleStore& spheres
     results["halo_spheres"] = exchange->comm().sum(std::uint64_t{p.size() - p.owned()});
     results["halo_exchanges_per_step"] = exchange->halo_messages();  // of rank 0, each a send and a receive
     results["largest_rank_spheres"] = exchange->comm().max(static_cast<double>(p.owned()));
+    const dem::BalanceRecord& b = solver.balance_record();  // work: spheres + candidate pairs
+    results["load_imbalance"] = {{"first", b.first}, {"largest", b.largest}, {"last", b.last},
+                                 {"rebuilds_measured", b.measured}, {"balances", b.balances}};
   }
 }
 

@@ -28,7 +28,8 @@ std::optional<dem::Decomposition> decomposition_from_config(const Config& config
       config.fail("parallel.processors", "1 rank along z in a 2D case");
   }
   const std::array<bool, 3> periodic{domain.periodic[0], domain.periodic[1], domain.periodic[2]};
-  return dem::Decomposition{comm, parallel::RankGrid(counts, domain.lo, domain.hi, periodic, comm.rank())};
+  return dem::Decomposition{comm, parallel::RankGrid(counts, domain.lo, domain.hi, periodic, comm.rank()),
+                            static_cast<std::uint64_t>(config.integer("parallel.balance_interval"))};
 }
 
 }  // namespace laden::run

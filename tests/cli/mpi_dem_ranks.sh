@@ -110,6 +110,56 @@ check_restart() {  # label, case file
 check_restart hooke "$work/bed.toml"
 check_restart hertz "$work/hertz.toml"
 
+# Load balance: a block of 512 spheres falls through the four ranks of a
+# 1 x 1 x 4 column and settles in the lowest. With the cut planes fixed one
+# rank ends with all the work (imbalance 4, the largest rank's work over the
+# mean); balanced every 200 steps the planes follow the block, the work ends
+# within 50% of even, and the run ends in the same bits as the fixed one and
+# as the run without mpirun.
+cat > "$work/fall.toml" <<'CASE'
+[case]
+name = "falling_block"
+end_time = 0.25
+output_interval = 0.0
+series_interval = 0.01
+[domain]
+lo = [0.0, 0.0, 0.0]
+hi = [0.04, 0.04, 0.2]
+periodic = ["x", "y"]
+[fluid]
+method = "none"
+[solids]
+diameter = 0.004
+density = 1200.0
+[[solids.blocks]]
+origin = [0.0025, 0.0025, 0.14]
+counts = [8, 8, 8]
+spacing = 0.0049
+jitter = 0.3
+[dem]
+kn = 2000.0
+damping_model = "viscous"
+gamma_n = 4300.0
+tangential_damping = 0.5
+friction = 0.5
+time_step = 2e-5
+CASE
+run_case fall.serial "$laden" run "$work/fall.toml"
+for b in 0 200; do
+  run_case "fall.b$b" mpi 4 "$laden" run "$work/fall.toml" --set "parallel.processors=[1,1,4]" --set "parallel.balance_interval=$b"
+done
+python3 - "$work" <<'PY' || failures=$((failures+1))
+import json, sys, filecmp
+work = sys.argv[1]
+fixed, balanced = (json.load(open(f"{work}/fall.b{b}/summary.json")) for b in (0, 200))
+fi, bi = fixed["results"]["load_imbalance"], balanced["results"]["load_imbalance"]
+ok = fixed["state_digest"] == balanced["state_digest"] and filecmp.cmp(f"{work}/fall.b200/spheres_final.csv", f"{work}/fall.serial/spheres_final.csv", shallow=False)
+ok = ok and fi["last"] > 3.0 and bi["last"] < 1.5 and bi["balances"] > 0
+print(("ok  " if ok else "FAIL") + f" balance: imbalance at the end {fi['last']:.2f} fixed, {bi['last']:.2f} balanced "
+      f"({bi['balances']} balances, largest {bi['largest']:.2f}); digests {fixed['state_digest']} {balanced['state_digest']}")
+sys.exit(0 if ok else 1)
+PY
+
 # A numerical failure on one rank stops every rank: a sphere shot through the
 # lid leaves the domain on the upper rank of a 1 x 1 x 2 grid. Exit 3 from
 # the run (no rank waits: a time limit catches a hang), the summary names the
