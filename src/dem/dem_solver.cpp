@@ -108,7 +108,7 @@ void DemSolver::check_decomposition(const Decomposition& d) const {
   }
 }
 
-template <class Check> void DemSolver::agree_on_failure(Check&& check) const {
+void DemSolver::agree_on_failure(const std::function<void()>& check) const {
   if (!exchange_) return check();
   std::string mine;
   try {
@@ -322,7 +322,7 @@ int DemSolver::advance(double interval) {
   if (inserter_) pour();
   const int n = std::max(1, static_cast<int>(std::ceil(interval / settings_.time_step * (1.0 - 1e-12))));
   const double dt = interval / n;
-  if (clumps_.empty() && !exchange_)
+  if (clumps_.empty())
     advance_free(n, dt, false, 0.0);
   else
     for (int k = 0; k < n; ++k) step(dt);
@@ -331,7 +331,7 @@ int DemSolver::advance(double interval) {
 
 void DemSolver::step(double dt) {
   if (inserter_) pour();
-  if (clumps_.empty() && !exchange_)
+  if (clumps_.empty())
     advance_free(1, dt, false, 0.0);
   else
     advance_step(dt, time_ + dt);
@@ -339,7 +339,7 @@ void DemSolver::step(double dt) {
 
 void DemSolver::step_to(double t) {
   if (inserter_) pour();
-  if (clumps_.empty() && !exchange_)
+  if (clumps_.empty())
     advance_free(1, t - time_, true, t);
   else
     advance_step(t - time_, t);

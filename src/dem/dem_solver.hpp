@@ -13,6 +13,7 @@
 // count (pair forces are stored per pair, then gathered in a fixed order).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -150,7 +151,7 @@ class DemSolver {
   ContactExtras contact_extras();
   // Runs a local check that may throw NumericalError; in a decomposed run
   // every rank then throws the lowest failing rank's message.
-  template <class Check> void agree_on_failure(Check&& check) const;
+  void agree_on_failure(const std::function<void()>& check) const;
   void check_decomposition(const Decomposition& d) const;
   [[noreturn]] void fail_position(std::size_t i) const;
   [[noreturn]] void fail_velocity(std::size_t i) const;

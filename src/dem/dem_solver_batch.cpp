@@ -3,7 +3,10 @@
 //   [pair forces of my spheres] | [gather, closing half kick, next opening half
 //   kick and drift of my spheres] |
 // then every thread reads the per-thread flags and takes the same decision
-// (go on, stop for a neighbour rebuild, stop on a numerical failure). The
+// (go on, stop for a neighbour rebuild, stop on a numerical failure). In a
+// decomposed run (sphere_exchange.hpp) thread 0 then agrees the flags with
+// the other ranks (one allreduce) and, going on, sends the halo's new
+// positions, each between two barriers (MPI_THREAD_FUNNELED). The
 // arithmetic per sphere is that of the per-step path (same kernels, same
 // order), so the results do not depend on how steps are grouped into calls nor
 // on the thread count.
@@ -146,8 +149,10 @@ struct FreeSphereUpdate {
 void DemSolver::advance_free(int count, double dt, bool land, double final_end) {
   if (!(dt > 0.0)) throw std::invalid_argument("DemSolver: a step must move time forward");
   ParticleStore& p = particles_;
-  const auto n = static_cast<std::ptrdiff_t>(p.owned());
-  const bool serial = n < serial_below || omp_get_max_threads() == 1;
+  // The owned spheres: in a decomposed run a rebuild moves spheres between
+  // ranks, so n is read again after each one.
+  auto n = static_cast<std::ptrdiff_t>(p.owned());
+  bool serial = n < serial_below || omp_get_max_threads() == 1;
   // Per-thread flags on the stack (no allocation in a step) up to 64 threads.
   const auto max_threads = static_cast<std::size_t>(serial ? 1 : omp_get_max_threads());
   std::array<ThreadFlags, 64> stack_flags;
@@ -168,6 +173,8 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
     Stop stop = Stop::done;
   };
   LoopState state{0, false, time_, steps_, neighbours_.travelled(), Stop::done};
+  const SphereExchange* exchange = exchange_ ? &*exchange_ : nullptr;
+  ThreadFlags agreed;  // the flags over all ranks, written by thread 0 between barriers
 
   for (;;) {
     const ContactExtras extras = contact_extras();
@@ -184,14 +191,33 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
         const std::size_t end = static_cast<std::size_t>(n * (tid + 1) / nt);
         ThreadFlags& mine = flags[static_cast<std::size_t>(tid)];
 
-        // After the barrier that follows a drift: the same decision in every
-        // thread. False: leave the region.
-        auto opened_step = [&]() {
+        // After the barrier that follows an update: the flags of every thread
+        // (and, decomposed, of every rank), the same in every thread.
+        auto agreed_flags = [&]() {
           ThreadFlags all;
           for (int k = 0; k < nt; ++k) {
             all.max_speed2 = std::max(all.max_speed2, flags[static_cast<std::size_t>(k)].max_speed2);
             all.bad |= flags[static_cast<std::size_t>(k)].bad;
           }
+          if (!exchange) return all;
+          if (tid == 0) {
+            double v[3] = {all.max_speed2, all.bad & 1 ? 1.0 : 0.0, all.bad & 2 ? 1.0 : 0.0};
+            exchange->comm().max(v, 3);
+            agreed.max_speed2 = v[0];
+            agreed.bad = (v[1] > 0.0 ? 1 : 0) | (v[2] > 0.0 ? 2 : 0);
+          }
+          barrier();
+          return agreed;  // written again only after two more barriers
+        };
+        // Going on with a step whose spheres drifted: the halo copies follow.
+        auto send_halo = [&]() {
+          if (!exchange) return;
+          if (tid == 0) exchange->update_halo(p);
+          barrier();
+        };
+        // After the flags of a drift: the same decision in every thread.
+        // False: leave the region.
+        auto opened_step = [&](const ThreadFlags& all) {
           st.opened = true;
           st.t = land && st.s == count - 1 ? final_end : st.t + dt;
           ++st.steps;
@@ -204,7 +230,8 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
         if (!st.opened) {
           mine = update.open_all(begin, end);
           barrier();
-          if (!opened_step()) return;
+          if (!opened_step(agreed_flags())) return;
+          send_halo();
         }
         for (;;) {
           pairs.run(static_cast<std::size_t>(n), tid, nt);
@@ -213,13 +240,13 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
           const bool next = st.s + 1 < count;
           mine = update.close_and_open(gather, begin, end, next);
           barrier();
-          bool contacts = false;
-          for (int k = 0; k < nt; ++k) contacts = contacts || (flags[static_cast<std::size_t>(k)].bad & 2);
+          const ThreadFlags all = agreed_flags();
           st.opened = false;
-          if (contacts) return void(st.stop = Stop::contacts);
+          if (all.bad & 2) return void(st.stop = Stop::contacts);
           if (!next) return void(st.stop = Stop::done);
           ++st.s;
-          if (!opened_step()) return;
+          if (!opened_step(all)) return;
+          send_halo();
         }
       };
       auto run = [&](auto periodic_tag) {
@@ -250,6 +277,8 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
     if (state.stop != Stop::rebuild) break;
     neighbours_.set_travelled(state.travelled);
     rebuild_neighbours();
+    n = static_cast<std::ptrdiff_t>(p.owned());
+    serial = serial || n < serial_below;  // the flags above are sized for the team of the start
     state.travelled = neighbours_.travelled();
     state.stop = Stop::done;
   }
@@ -257,13 +286,17 @@ void DemSolver::advance_free(int count, double dt, bool land, double final_end) 
   steps_ = state.steps;
   neighbours_.set_travelled(state.travelled);
   if (state.stop == Stop::position)
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (!box_.inside(p.position[i])) fail_position(i);
+    agree_on_failure([&] {
+      for (std::size_t i = 0; i < p.owned(); ++i)
+        if (!box_.inside(p.position[i])) fail_position(i);
+    });
   if (state.stop == Stop::contacts)
     // The spheres already took the opening kick and drift of the next step;
     // the run stops at the time of the failing force evaluation.
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (contacts_of(i) > max_contacts) fail_contacts(i);
+    agree_on_failure([&] {
+      for (std::size_t i = 0; i < p.owned(); ++i)
+        if (contacts_of(i) > max_contacts) fail_contacts(i);
+    });
 }
 
 }  // namespace laden::dem

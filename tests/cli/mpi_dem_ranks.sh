@@ -88,6 +88,18 @@ check_family() {  # label, case file
 check_family hooke "$work/bed.toml"
 check_family hertz "$work/hertz.toml"
 
+# Ranks and threads together: the 4410-sphere bed on 2 ranks of 2 threads
+# (over 2048 spheres a rank: the threaded step, its MPI calls made by thread 0
+# between barriers) ends as the run without mpirun on one thread.
+bed4410="$src/cases/dem/lattice_bed_4410.toml"
+run_case threads.serial "$laden" run "$bed4410" --set case.end_time=0.03 --set case.output_interval=0
+OMP_NUM_THREADS=2 run_case threads.np2 mpi 2 -x OMP_NUM_THREADS "$laden" run "$bed4410" --set case.end_time=0.03 --set case.output_interval=0
+if cmp -s "$work/threads.serial/spheres_final.csv" "$work/threads.np2/spheres_final.csv" && grep -q '"threads": 2' "$work/threads.np2/summary.json"; then
+  echo "ok   threads: 2 ranks x 2 threads end as 1 rank x 1 thread"
+else
+  echo "FAIL threads: 2 ranks x 2 threads differ from the run without mpirun (or did not run 2 threads)"; failures=$((failures+1))
+fi
+
 # A checkpoint over ranks holds every rank's state by id: a run stopped at
 # T on 2 ranks and continued on 1, 3 or 4 ranks ends where the straight run
 # does (the rebuild at the restart changes no bits: sums run by id).
