@@ -3,13 +3,15 @@
 // coupling applies it). The suite runs the paper's case files at reduced
 // cost, with the tolerances of the issue held:
 //   single_particle: fluid dx = 8 mm, h = 12 mm (about 2400 particles), 0.1 s
-//     settling; one-way terminal velocity within 1% of the analytic value for
-//     d = 2, 4, 8 mm; for d = 8 mm two-way is slower than one-way.
-//     One-way runs keep the settling damping on to the end: the fluid does
-//     not feel the sphere, and the SPH fluid at rest in this closed box is not
-//     still on its own from the cubic lattice (a saddle of the pressure
-//     term; sph_cases_test.cpp packs it with sph.packing.steps, docs/sph.md),
-//     which moved the 2 and 4 mm spheres by +2.6% and -1.9%.
+//     settling, then the fluid free (as the campaign runs the case, ending at
+//     the bottom clearance); one-way terminal velocity within 1% of the
+//     analytic value for d = 2, 4, 8 mm; for d = 8 mm two-way is slower than
+//     one-way. The fill is packed (sph.packing, docs/sph.md) with 500 steps
+//     at this spacing instead of the case's 5000: measured one-way, 1 thread,
+//     d = 2 / 4 / 8 mm: packing 500 steps +0.61% / -0.49% / -0.73%, 1000
+//     steps +0.52% / -0.48% / -0.83%, 2000 steps (d = 2 mm) +0.54%, 5000
+//     steps (d = 8 mm) -0.75%; not packed, +3.56% / -0.31% / -0.60% (the
+//     lattice's drift moves the 2 mm sphere).
 //   porous_block_settling: a 7 x 7 x 10 block in a periodic column 7 sphere
 //     spacings wide (the same force balance per unit area), 10 cm above the
 //     bottom, 0.5 s held, delta-SPH 0.1 (eps-aware, docs/sph.md); settling
@@ -32,10 +34,10 @@ namespace {
 
 const std::vector<std::string> reduced_single_particle{
     "sph.spacing=0.008", "sph.smoothing_length=0.012", "sph.settling.duration=0.1", "coupling.release_time=0.1",
-    "case.output_interval=0.0"};
+    "case.output_interval=0.0", "sph.packing.steps=500", "coupling.analysis.end_at_clearance=true"};
 
-// Ends shortly after the sphere reaches the bottom clearance: a sphere at rest
-// on the floor squeezes the fluid particles under it (two-way).
+// An upper bound: the run ends at the bottom clearance (a sphere at rest on
+// the floor squeezes the fluid particles under it, two-way).
 double end_time_for(double diameter) { return diameter > 0.006 ? 0.75 : (diameter > 0.003 ? 0.95 : 1.35); }
 
 nlohmann::json single_particle(double diameter, const std::string& mode) {
@@ -45,21 +47,15 @@ nlohmann::json single_particle(double diameter, const std::string& mode) {
     auto overrides = reduced_single_particle;
     overrides.push_back("solids.diameter=" + std::to_string(diameter));
     overrides.push_back("coupling.mode=" + mode);
-    // One-way: the fluid never feels the sphere; it is kept at rest by the
-    // settling damping to the end (see the top of the file). Two-way runs the
-    // case file's fluid: the paper's model without delta-SPH, with artificial
-    // viscosity 0.05. The sign of two-way minus one-way follows the fluid's
-    // stabilisation (docs/coupling.md): delta-SPH 0.1 without artificial
-    // viscosity made the reduced d = 8 mm sphere faster than one-way (0.1884
-    // against 0.1862 m/s); the case file's fluid makes it slower (0.18425
-    // against 0.18617), as the paper found.
+    // One-way: the fluid never feels the sphere; delta-SPH 0.1 on it, as the
+    // campaign's one-way runs. Two-way runs the case file's fluid: the
+    // paper's model without delta-SPH, with artificial viscosity 0.05. The
+    // sign of two-way minus one-way follows the fluid's stabilisation
+    // (docs/coupling.md): delta-SPH 0.1 without artificial viscosity made the
+    // reduced d = 8 mm sphere faster than one-way (0.1884 against 0.1862
+    // m/s); the case file's fluid makes it slower, as the paper found.
     const std::string end = std::to_string(end_time_for(diameter));
-    if (mode == "one-way") {
-      overrides.push_back("sph.density_diffusion=0.1");
-      overrides.push_back("sph.settling.duration=" + end);
-    } else {
-      overrides.push_back("sph.density_diffusion=0.0");
-    }
+    overrides.push_back(std::string("sph.density_diffusion=") + (mode == "one-way" ? "0.1" : "0.0"));
     overrides.push_back("case.end_time=" + end);
     const auto out = std::filesystem::temp_directory_path() / ("laden_sph_dem_single_" + key + "_" + std::to_string(::getpid()));
     cache[key] = run_coupled_case(paper_case("single_particle"), overrides, out);
