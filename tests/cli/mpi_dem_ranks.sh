@@ -128,34 +128,10 @@ check_restart hertz "$work/hertz.toml"
 # mean); balanced every 200 steps the planes follow the block, the work ends
 # within 50% of even, and the run ends in the same bits as the fixed one and
 # as the run without mpirun.
-cat > "$work/fall.toml" <<'CASE'
-[case]
-name = "falling_block"
-end_time = 0.25
-output_interval = 0.0
-series_interval = 0.01
-[domain]
-lo = [0.0, 0.0, 0.0]
-hi = [0.04, 0.04, 0.2]
-periodic = ["x", "y"]
-[fluid]
-method = "none"
-[solids]
-diameter = 0.004
-density = 1200.0
-[[solids.blocks]]
-origin = [0.0025, 0.0025, 0.14]
-counts = [8, 8, 8]
-spacing = 0.0049
-jitter = 0.3
-[dem]
-kn = 2000.0
-damping_model = "viscous"
-gamma_n = 4300.0
-tangential_damping = 0.5
-friction = 0.5
-time_step = 2e-5
-CASE
+sed -e 's/^name = .*/name = "falling_block"/' -e 's/^end_time = .*/end_time = 0.25/' \
+    -e 's/^hi = .*/hi = [0.04, 0.04, 0.2]/' -e 's/^origin = .*/origin = [0.0025, 0.0025, 0.14]/' \
+    -e 's/^counts = .*/counts = [8, 8, 8]/' -e 's/^spacing = .*/spacing = 0.0049/' -e '/^velocity = /d' \
+    "$work/bed.toml" > "$work/fall.toml"
 run_case fall.serial "$laden" run "$work/fall.toml"
 for b in 0 200; do
   run_case "fall.b$b" mpi 4 "$laden" run "$work/fall.toml" --set "parallel.processors=[1,1,4]" --set "parallel.balance_interval=$b"
