@@ -172,9 +172,11 @@ MemoryEstimate estimate_memory(const Config& config, const Domain& domain) {
                          spheres.keys + ", sph.smoothing_length"});
     }
   } else if (method == "fvm") {
+    // Without fvm.cells the grid's set-up says what is missing (InputError).
+    const std::vector<double> given = config.has("fvm.cells") ? config.reals("fvm.cells") : std::vector<double>{};
     double cells = 1;
-    for (double c : config.reals("fvm.cells")) cells *= std::max(0.0, c);
-    e.items.push_back({"FVM cells", config.reals("fvm.cells").empty() ? 0.0 : cells, bytes_per_cell, "fvm.cells"});
+    for (double c : given) cells *= std::max(0.0, c);
+    e.items.push_back({"FVM cells", given.empty() ? 0.0 : cells, bytes_per_cell, "fvm.cells"});
     e.items.push_back({"spheres' coupling buffers", spheres.count, bytes_per_fvm_coupled_sphere, spheres.keys});
   }
   return e;
