@@ -42,18 +42,13 @@ DemSolver::DemSolver(const Domain& domain, ContactModel model, SolverSettings se
   for (std::size_t i = 0; i < particles_.owned(); ++i)
     if (!is_finite(particles_.position[i]) || !domain_.inside(particles_.position[i])) fail_position(i);
   if (decomposition) {
-    check_decomposition(*decomposition);
     double max_radius = 0.0;
     for (std::size_t i = 0; i < particles_.owned(); ++i) max_radius = std::max(max_radius, particles_.radius[i]);
-    balance_interval_ = decomposition->balance_interval;
     const double reach = 2.0 * max_radius + settings_.skin;
-    for (int a = 0; a < 3; ++a)
-      min_box_width_[a] = domain_.periodic[a] && decomposition->grid.counts()[a] == 2 ? 2.0 * reach : reach;
+    check_decomposition(*decomposition, reach);  // also sets min_box_width_
+    balance_interval_ = decomposition->balance_interval;
     exchange_.emplace(std::move(*decomposition), reach);
-    const auto& grid = exchange_->decomposition().grid;
-    std::vector<std::uint8_t> mine(particles_.owned());
-    for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(particles_.position[i]) ? 1 : 0;
-    particles_.keep_owned(mine);
+    keep_spheres_of_this_rank(particles_);
   }
   rebuild_neighbours();
   compute_forces(0.0, 0.0);
@@ -85,20 +80,18 @@ ContactExtras DemSolver::contact_extras() {
   return extras;
 }
 
-void DemSolver::check_decomposition(const Decomposition& d) const {
+void DemSolver::check_decomposition(const Decomposition& d, double reach) {
   const auto& grid = d.grid;
   if (!clumps_.empty())
     throw InputError(fmt::format("parallel: a case with rigid clumps ({} of them) runs on one rank; got {} ranks",
                                  clumps_.count(), grid.ranks()));
-  double max_radius = 0.0;
-  for (std::size_t i = 0; i < particles_.owned(); ++i) max_radius = std::max(max_radius, particles_.radius[i]);
-  const double reach = 2.0 * max_radius + settings_.skin;
   const auto& n = grid.counts();
   for (int a = 0; a < 3; ++a) {
-    if (n[a] == 1) continue;
     // Halo copies come from the next rank only; with two ranks on a periodic
     // axis both sides are the same rank, so a sphere must not reach both.
     const double needed = domain_.periodic[a] && n[a] == 2 ? 2.0 * reach : reach;
+    min_box_width_[a] = needed;  // what a load balance keeps too
+    if (n[a] == 1) continue;
     if (grid.width(a) < needed)
       throw InputError(fmt::format(
           "parallel.processors = [{}, {}, {}]: the sub-domains are {:.6g} m wide along {}, less than {:.6g} m "
@@ -122,22 +115,34 @@ void DemSolver::agree_on_failure(const std::function<void()>& check) const {
 
 WallLoads DemSolver::wall_loads() const {
   WallLoads loads = dem::wall_loads(neighbours_, domain_.walls.size());
-  if (exchange_) {
-    const auto& comm = exchange_->comm();
-    for (Vec3& f : loads.force) f = Vec3{comm.sum(f.x), comm.sum(f.y), comm.sum(f.z)};
-    for (std::size_t& c : loads.contacts) c = comm.sum(std::uint64_t{c});
+  if (!exchange_) return loads;
+  // One allreduce for every wall: force x, y, z and the contact count.
+  std::vector<double> sums;
+  for (std::size_t w = 0; w < loads.force.size(); ++w)
+    sums.insert(sums.end(), {loads.force[w].x, loads.force[w].y, loads.force[w].z, double(loads.contacts[w])});
+  exchange_->comm().sum(sums.data(), static_cast<int>(sums.size()));
+  for (std::size_t w = 0; w < loads.force.size(); ++w) {
+    loads.force[w] = Vec3{sums[4 * w], sums[4 * w + 1], sums[4 * w + 2]};
+    loads.contacts[w] = static_cast<std::size_t>(sums[4 * w + 3]);
   }
   return loads;
+}
+
+void DemSolver::keep_spheres_of_this_rank(ParticleStore& spheres) const {
+  const auto& grid = exchange_->decomposition().grid;
+  std::vector<std::uint8_t> mine(spheres.owned());
+  for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(spheres.position[i]) ? 1 : 0;
+  spheres.keep_owned(mine);
 }
 
 void DemSolver::measure_balance() {
   const auto start = neighbours_.contact_start();
   double work = static_cast<double>(particles_.owned());
   if (start.size() > particles_.owned()) work += start[particles_.owned()];  // contact entries of owned spheres
-  const double ratio = work_imbalance(exchange_->comm(), work);
+  const double ratio = work_imbalance(exchange_->comm(), work);  // at least 1
   if (balance_.measured == 0) balance_.first = ratio;
   balance_.last = ratio;
-  balance_.largest = balance_.measured == 0 ? ratio : std::max(balance_.largest, ratio);
+  balance_.largest = std::max(balance_.largest, ratio);
   ++balance_.measured;
 }
 
@@ -153,18 +158,11 @@ double DemSolver::gravity_factor() const { return gravity_ramp(time_, settings_.
 ContactRecords DemSolver::gathered_records() const {
   ContactRecords all;
   if (!exchange_) return all;
-  const ContactRecords mine = neighbours_.records(particles_);
   parallel::ByteWriter out;
-  out.put(static_cast<std::uint64_t>(mine.pairs.size()));
-  for (const auto& r : mine.pairs) out.put(r);
-  out.put(static_cast<std::uint64_t>(mine.walls.size()));
-  for (const auto& r : mine.walls) out.put(r);
+  write_records(neighbours_.records(particles_), out);
   for (const auto& bytes : exchange_->comm().gather(out.take())) {
     parallel::ByteReader in(bytes);
-    const auto pairs = in.get<std::uint64_t>();
-    for (std::uint64_t k = 0; k < pairs; ++k) all.pairs.push_back(in.get<PairRecord>());
-    const auto walls = in.get<std::uint64_t>();
-    for (std::uint64_t k = 0; k < walls; ++k) all.walls.push_back(in.get<WallRecord>());
+    read_records(in, all);
   }
   all.sort_unique();
   return all;
@@ -173,10 +171,7 @@ ContactRecords DemSolver::gathered_records() const {
 void DemSolver::restore_gathered(ParticleStore spheres, const ContactRecords& records, double time,
                                  std::uint64_t steps) {
   if (!exchange_) throw std::logic_error("DemSolver::restore_gathered on one rank");
-  const auto& grid = exchange_->decomposition().grid;
-  std::vector<std::uint8_t> mine(spheres.owned());
-  for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = grid.owns(spheres.position[i]) ? 1 : 0;
-  spheres.keep_owned(mine);
+  keep_spheres_of_this_rank(spheres);
   particles_ = std::move(spheres);
   time_ = time;
   steps_ = steps;
@@ -362,7 +357,7 @@ void DemSolver::advance_step(double dt, double t_end) {
     double max_speed2 = 0.0;
     int bad = 0;
   };
-  Moved moved = reduce_chunks(
+  const Moved moved = reduce_chunks(
       n, Moved{},
       [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         Moved m;
@@ -386,23 +381,13 @@ void DemSolver::advance_step(double dt, double t_end) {
       [](Moved a, Moved b) { return Moved{std::max(a.max_speed2, b.max_speed2), a.bad | b.bad}; });
   time_ = t_end;
   ++steps_;
-  if (exchange_) {  // one message for both
-    double both[2] = {moved.max_speed2, moved.bad ? 1.0 : 0.0};
-    exchange_->comm().max(both, 2);
-    moved.max_speed2 = both[0];
-    moved.bad = both[1] > 0.0 ? 1 : 0;
-  }
+  // One rank only: clumps are refused over ranks (check_decomposition).
   if (moved.bad)
-    agree_on_failure([&] {
-      for (std::size_t i = 0; i < p.owned(); ++i)
-        if (!box_.inside(p.position[i])) fail_position(i);
-    });
+    for (std::size_t i = 0; i < p.owned(); ++i)
+      if (!box_.inside(p.position[i])) fail_position(i);
 
   neighbours_.add_travel(std::sqrt(moved.max_speed2) * dt);
-  if (neighbours_.needs_rebuild())
-    rebuild_neighbours();
-  else if (exchange_)
-    exchange_->update_halo(p);
+  if (neighbours_.needs_rebuild()) rebuild_neighbours();
 
   compute_forces(dt, half);
   if (!clumps_.empty()) {

@@ -152,7 +152,9 @@ class DemSolver {
   // Runs a local check that may throw NumericalError; in a decomposed run
   // every rank then throws the lowest failing rank's message.
   void agree_on_failure(const std::function<void()>& check) const;
-  void check_decomposition(const Decomposition& d) const;
+  // InputError for a grid this case cannot run on; sets min_box_width_.
+  void check_decomposition(const Decomposition& d, double reach);
+  void keep_spheres_of_this_rank(ParticleStore& spheres) const;
   [[noreturn]] void fail_position(std::size_t i) const;
   [[noreturn]] void fail_velocity(std::size_t i) const;
   [[noreturn]] void fail_contacts(std::size_t i) const;

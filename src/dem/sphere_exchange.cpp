@@ -81,15 +81,12 @@ void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) 
       // Their contact records (those of a pair with a staying sphere stay too).
       std::sort(leaving.begin(), leaving.end());
       const auto gone = [&](std::int64_t id) { return std::binary_search(leaving.begin(), leaving.end(), id); };
-      std::uint64_t pair_count = 0, wall_count = 0;
-      for (const auto& r : records.pairs) pair_count += gone(r.low) || gone(r.high);
-      for (const auto& r : records.walls) wall_count += gone(r.sphere);
-      out.put(pair_count);
+      ContactRecords theirs;
       for (const auto& r : records.pairs)
-        if (gone(r.low) || gone(r.high)) out.put(r);
-      out.put(wall_count);
+        if (gone(r.low) || gone(r.high)) theirs.pairs.push_back(r);
       for (const auto& r : records.walls)
-        if (gone(r.sphere)) out.put(r);
+        if (gone(r.sphere)) theirs.walls.push_back(r);
+      write_records(theirs, out);
       const std::vector<char> in_bytes = d_.comm.exchange(to, out.take(), from);
       p.keep_owned(keep);
       if (in_bytes.empty()) continue;
@@ -97,10 +94,7 @@ void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) 
       const auto arrivals = in.get<std::uint64_t>();
       for (std::uint64_t k = 0; k < arrivals; ++k) unpack_sphere(p, in);
       p.set_owned(p.size());
-      const auto pairs_in = in.get<std::uint64_t>();
-      for (std::uint64_t k = 0; k < pairs_in; ++k) records.pairs.push_back(in.get<PairRecord>());
-      const auto walls_in = in.get<std::uint64_t>();
-      for (std::uint64_t k = 0; k < walls_in; ++k) records.walls.push_back(in.get<WallRecord>());
+      read_records(in, records);
       records.sort_unique();
     }
   }
@@ -162,6 +156,20 @@ void SphereExchange::update_halo(ParticleStore& p) const {
         r += sizeof(Vec3);
       }
   }
+}
+
+void write_records(const ContactRecords& records, ByteWriter& out) {
+  out.put(static_cast<std::uint64_t>(records.pairs.size()));
+  for (const auto& r : records.pairs) out.put(r);
+  out.put(static_cast<std::uint64_t>(records.walls.size()));
+  for (const auto& r : records.walls) out.put(r);
+}
+
+void read_records(ByteReader& in, ContactRecords& records) {
+  const auto pairs = in.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < pairs; ++k) records.pairs.push_back(in.get<PairRecord>());
+  const auto walls = in.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < walls; ++k) records.walls.push_back(in.get<WallRecord>());
 }
 
 ParticleStore gather_by_id(const ParticleStore& local, const parallel::Communicator& comm) {

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "byte_buffer.hpp"
 #include "communicator.hpp"
 #include "contact_pair_list.hpp"
 #include "particle_store.hpp"
@@ -77,6 +78,11 @@ class SphereExchange {
   std::vector<Swap> swaps_;
   mutable std::vector<char> out_, in_;  // update_halo's buffers, kept between steps
 };
+
+// Contact records as a message: counts, then the records; read_records
+// appends what write_records put (not sorted).
+void write_records(const ContactRecords& records, parallel::ByteWriter& out);
+void read_records(parallel::ByteReader& in, ContactRecords& records);
 
 // All owned spheres of every rank at rank 0, ordered by id, owned (empty
 // elsewhere). Collective.
