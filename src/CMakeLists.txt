@@ -44,7 +44,7 @@ laden_module(io DEPS laden_core nlohmann_json::nlohmann_json)
 target_link_libraries(laden_io PRIVATE ZLIB::ZLIB)  # the binary_zlib VTK frames
 laden_module(parallel DEPS laden_core MPI::MPI_CXX)
 laden_module(dem DEPS laden_spatial laden_parallel)
-laden_module(sph DEPS laden_spatial)
+laden_module(sph DEPS laden_spatial laden_parallel)
 laden_module(fvm DEPS laden_spatial Eigen3::Eigen)
 laden_module(coupling DEPS laden_dem laden_sph laden_fvm)
 laden_module(run DEPS laden_coupling laden_io)

@@ -43,23 +43,12 @@ void SphereExchange::migrate(ParticleStore& p, ContactRecords& records) const {
   }
 }
 
-// Which way along a axis sphere coordinate `cell` lies from `mine`: -1, 0 or
-// +1 (the shorter way round on a periodic axis).
-static int direction(int cell, int mine, int count, bool periodic) {
-  if (cell == mine) return 0;
-  if (!periodic) return cell < mine ? -1 : 1;
-  const int ahead = ((cell - mine) % count + count) % count;
-  return ahead <= count / 2 ? 1 : -1;
-}
-
 void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) const {
   const auto& grid = d_.grid;
   if (p.size() != p.owned()) throw std::logic_error("SphereExchange::migrate with halo copies in the store");
   for (int axis = 0; axis < 3; ++axis) {
     const int n_axis = grid.counts()[axis];
     if (n_axis == 1) continue;
-    const int mine = grid.coordinate(axis);
-    const bool periodic = grid.periodic(axis);
     for (int side : {-1, 1}) {
       const int to = grid.neighbour(axis, side), from = grid.neighbour(axis, -side);
       // Spheres whose owner lies on this side along this axis.
@@ -70,7 +59,7 @@ void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) 
       for (std::size_t i = 0; i < p.owned(); ++i) {
         const double x = axis == 0 ? p.position[i].x : axis == 1 ? p.position[i].y : p.position[i].z;
         const int cell = grid.cell_of(x, axis);
-        if (to < 0 || direction(cell, mine, n_axis, periodic) != side) continue;
+        if (to < 0 || grid.direction_to(cell, axis) != side) continue;
         keep[i] = 0;
         leaving.push_back(p.id[i]);
         ++count;

@@ -16,7 +16,7 @@ void OutputDir::log(const std::string& line, bool echo) {
   if (!log_.is_open()) log_.open(file("log.txt"), std::ios::app);
   log_ << line << '\n';
   log_.flush();
-  if (echo) std::cout << line << std::endl;
+  if (echo && echo_) std::cout << line << std::endl;
 }
 
 }  // namespace laden::io

@@ -10,15 +10,18 @@ class OutputDir {
  public:
   // The folder is created on first use, so a case that fails validation
   // after this object exists still leaves nothing on disk.
-  explicit OutputDir(std::filesystem::path root) : root_(std::move(root)) {}
+  // echo = false: log() writes log.txt only (the scratch folders of the MPI
+  // ranks after the first, so a run prints each message once).
+  explicit OutputDir(std::filesystem::path root, bool echo = true) : root_(std::move(root)), echo_(echo) {}
   const std::filesystem::path& root() const { return root_; }
   // Absolute path of a file inside the folder; creates its parent folders.
   std::filesystem::path file(const std::string& relative) const;
-  // Appends a line to log.txt and, when echo, to stdout.
+  // Appends a line to log.txt and, when echo (and the folder echoes), to stdout.
   void log(const std::string& line, bool echo = true);
 
  private:
   std::filesystem::path root_;
+  bool echo_ = true;
   std::ofstream log_;  // opened on first log()
 };
 

@@ -58,6 +58,14 @@ std::array<int, 3> RankGrid::choose(int ranks, Vec3 lo, Vec3 hi, int dimension) 
   return best;
 }
 
+int RankGrid::direction_to(int cell, int axis) const {
+  const int mine = coords_[axis], count = counts_[axis];
+  if (cell == mine) return 0;
+  if (!periodic_[axis]) return cell < mine ? -1 : 1;
+  const int ahead = ((cell - mine) % count + count) % count;
+  return ahead <= count / 2 ? 1 : -1;
+}
+
 int RankGrid::neighbour(int axis, int side) const {
   std::array<int, 3> c = coords_;
   c[axis] += side;

@@ -43,6 +43,9 @@ class RankGrid {
   // outside the domain go to the edge ranks.
   int cell_of(double x, int axis) const;
   int owner_of(const Vec3& x) const;
+  // Which way along axis the grid cell `cell` lies from this rank: -1, 0 or
+  // +1 (the shorter way round on a periodic axis).
+  int direction_to(int cell, int axis) const;
   bool owns(const Vec3& x) const { return owner_of(x) == rank_; }
 
  private:

@@ -1,6 +1,7 @@
 // The rank grid of a run started by mpirun (parallel.processors, or chosen
 // from the domain and the rank count), and what runs over ranks: the DEM
-// alone (fluid.method = "none"). The fluids run on one rank for now.
+// alone (fluid.method = "none") and the SPH fluid alone; the FVM and the
+// couplings run on one rank for now.
 #pragma once
 #include <optional>
 

@@ -7,7 +7,10 @@
 namespace laden::run {
 
 void save_fluid_state(io::CheckpointWriter& out, const sph::WcsphSolver& solver) {
-  const auto& p = solver.particles();
+  // Over ranks, every rank's particles in id order (written by rank 0), so a
+  // restart may use another rank count; on one rank they are in id order too.
+  std::vector<Vec3> reference;
+  const sph::FluidParticles p = solver.gathered_particles(reference);
   out.tag("sph-fluid");
   out.value<std::uint64_t>(p.owned());
   out.array(p.position);
@@ -19,15 +22,15 @@ void save_fluid_state(io::CheckpointWriter& out, const sph::WcsphSolver& solver)
   out.array(p.id);
   out.array(p.acceleration);
   out.array(p.density_rate);
-  out.array(solver.neighbours().reference_positions());
+  out.array(reference);
 }
 
 void load_fluid_state(io::CheckpointReader& in, sph::WcsphSolver& solver) {
   in.tag("sph-fluid");
   const auto owned = in.value<std::uint64_t>();
-  if (owned != solver.particles().owned())
-    throw InputError(fmt::format("checkpoint holds {} fluid particles, the case sets up {}", owned,
-                                 solver.particles().owned()));
+  const std::uint64_t count = solver.global_count();
+  if (owned != count)
+    throw InputError(fmt::format("checkpoint holds {} fluid particles, the case sets up {}", owned, count));
   sph::FluidParticles p;
   p.position = in.array<Vec3>();
   p.velocity = in.array<Vec3>();

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "errors.hpp"
+#include "parallel_setup.hpp"
 #include "sph_analysis.hpp"
 #include "sph_checkpoint.hpp"
 #include "sph_fluid_fields.hpp"
@@ -17,12 +19,29 @@ namespace laden::run {
 
 namespace {
 
+// The fluid's part of the rank grid (parallel_setup.hpp): over ranks, no case
+// analysis (they read all particles; the case's [[monitors]] measure instead)
+// and the cut planes stay where they start.
+std::optional<sph::FluidDecomposition> fluid_decomposition(const Config& config, const Domain& domain) {
+  auto d = decomposition_from_config(config, domain);
+  if (!d || !d->comm.distributed()) return std::nullopt;
+  if (config.string("sph.analysis.kind") != "none")
+    config.fail("sph.analysis.kind", fmt::format("\"none\" in a run over {} ranks (the case analyses run on one "
+                                                 "rank; declare [[monitors]] instead)",
+                                                 d->comm.size()));
+  if (d->balance_interval != 0)
+    config.fail("parallel.balance_interval", "0 with fluid.method = \"sph\" (the SPH fluid's cut planes stay "
+                                             "where they start)");
+  return sph::FluidDecomposition{d->comm, d->grid};
+}
+
 class SphSimulation final : public Simulation {
  public:
   SphSimulation(const Config& config, const Domain& domain)
       : domain_(domain),
         case_(sph_case_from_config(config, domain)),
-        solver_(case_.parameters, case_.kernel, domain, case_.walls, case_.particles),
+        solver_(case_.parameters, case_.kernel, domain, case_.walls, case_.particles,
+                fluid_decomposition(config, domain)),
         end_time_(config.real("case.end_time")),
         settling_duration_(config.real("sph.settling.duration")),
         damping_rate_(config.real("sph.settling.damping_rate")),
@@ -61,7 +80,7 @@ class SphSimulation final : public Simulation {
 
   std::vector<std::string> take_warnings() override { return solver_.take_warnings(); }
   std::unique_ptr<FluidFields> fluid_fields() const override {
-    return std::make_unique<SphFluidFields>(solver_.particles(), domain_, case_.kernel);
+    return std::make_unique<SphFluidFields>(fluid(), domain_, case_.kernel);
   }
 
   std::vector<std::string> series_columns() const override {
@@ -81,12 +100,20 @@ class SphSimulation final : public Simulation {
       max_dev = std::max(max_dev, std::abs(p.density[a] / (p.fluid_fraction[a] * rho0) - 1.0));
       momentum_volume += p.volume(a) * p.velocity[a];
     }
+    if (const auto* exchange = solver_.exchange()) {
+      double sums[4] = {energy, momentum_volume.x, momentum_volume.y, momentum_volume.z};
+      double largest[2] = {max_speed, max_dev};
+      exchange->comm().sum(sums, 4);
+      exchange->comm().max(largest, 2);
+      energy = sums[0], momentum_volume = Vec3{sums[1], sums[2], sums[3]};
+      max_speed = largest[0], max_dev = largest[1];
+    }
     const Vec3 mean = momentum_volume / volume_;  // superficial, over the container
     return {last_dt_, energy, max_speed, max_dev, mean.x, mean.y, mean.z};
   }
 
   std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
-    const auto& p = solver_.particles();
+    const auto& p = fluid();
     const std::size_t n = p.owned();
     std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
     std::vector<io::ScalarField> scalars{{"density", {}}, {"pressure", {}}, {"eps", {}}, {"id", {}}};
@@ -118,6 +145,7 @@ class SphSimulation final : public Simulation {
   }
 
   void load(io::CheckpointReader& in) override {
+    gathered_.reset();
     in.tag("sph");
     time_ = in.value<double>();
     steps_ = in.value<std::uint64_t>();
@@ -129,13 +157,27 @@ class SphSimulation final : public Simulation {
 
   void finish(io::OutputDir& out, nlohmann::json& results) override {
     const auto& p = solver_.particles();
-    results["fluid_particles"] = p.owned();
+    results["fluid_particles"] = solver_.global_count();
+    if (const auto* exchange = solver_.exchange())
+      results["halo_particles"] = exchange->comm().sum(static_cast<std::uint64_t>(p.size() - p.owned()));
     results["kernel"] = sph::kernel_name(case_.kernel);
     results["neighbour_list_builds"] = solver_.neighbour_builds();
     if (analysis_) analysis_->finish(solver_, time_, out, results);
   }
 
  private:
+  // The particles as the outputs read them: over ranks all of them at rank 0
+  // in id order (gathered once per step, collective), else the solver's.
+  const sph::FluidParticles& fluid() const {
+    if (!solver_.exchange()) return solver_.particles();
+    if (!gathered_ || gathered_step_ != steps_) {
+      std::vector<Vec3> reference;
+      gathered_ = solver_.gathered_particles(reference);
+      gathered_step_ = steps_;
+    }
+    return *gathered_;
+  }
+
   Domain domain_;
   SphCase case_;
   sph::WcsphSolver solver_;
@@ -149,6 +191,8 @@ class SphSimulation final : public Simulation {
   double last_dt_ = 0.0;
   std::uint64_t steps_ = 0;
   double volume_ = 1.0;
+  mutable std::optional<sph::FluidParticles> gathered_;  // fluid(): of step gathered_step_
+  mutable std::uint64_t gathered_step_ = 0;
 };
 
 }  // namespace

@@ -11,8 +11,10 @@ namespace laden::sph {
 FluidPairList::FluidPairList(const Domain& domain, double support, double skin)
     : domain_(domain), support_(support), skin_(skin) {}
 
-void FluidPairList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls) {
+void FluidPairList::build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls,
+                          std::size_t owned) {
   const std::size_t n = positions.size();
+  owned = std::min(owned, n);
   ++version_;
   reference_.assign(positions.begin(), positions.end());
   CellList cells(domain_, reach());  // checks the periodic lengths
@@ -30,6 +32,10 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
   for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = static_cast<std::uint32_t>(k);
   const CellList::OrderedCoordinates sorted = stencil ? fine.ordered_coordinates() : CellList::OrderedCoordinates{};
   const double *sx = sorted.x.data(), *sy = sorted.y.data(), *sz = sorted.z.data();
+  // By sorted index: a halo copy (only pairs with an owned partner are listed).
+  std::vector<std::uint8_t> copy(n, 0);
+  for (std::size_t k = 0; k < n; ++k) copy[k] = order_[k] >= owned ? 1 : 0;
+  const bool any_copy = owned < n;
 
   // Each thread gathers the partners of a contiguous block of sorted
   // particles; the blocks are then concatenated in order, so the list does
@@ -49,18 +55,19 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
     for (std::size_t a = lo; a < hi; ++a) {
       found.clear();
       const Vec3 xa = reference_[order_[a]];
+      const bool copy_a = any_copy && copy[a];
       if (stencil) {
         fine.for_each_cell_near(xa, reach(), [&](std::uint32_t first, std::uint32_t last, const Vec3& shift) {
           // A cell is a range of sorted indices: only those above a.
           const double px = xa.x - shift.x, py = xa.y - shift.y, pz = xa.z - shift.z;
           for (std::uint32_t k = std::max<std::uint32_t>(first, static_cast<std::uint32_t>(a + 1)); k < last; ++k) {
             const double dx = px - sx[k], dy = py - sy[k], dz = pz - sz[k];
-            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back(k);
+            if (dx * dx + dy * dy + dz * dz < reach2 && !(copy_a && copy[k])) found.push_back(k);
           }
         });
       } else {
         cells.for_each_near(xa, reach(), [&](std::uint32_t b, const Vec3&, double r2) {
-          if (rank_[b] > a && r2 < reach2) found.push_back(rank_[b]);
+          if (rank_[b] > a && r2 < reach2 && !(copy_a && copy[rank_[b]])) found.push_back(rank_[b]);
         });
       }
       // In cell order (deterministic: it depends on the positions only).
@@ -75,7 +82,7 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
   for (int t = 0; t < threads; ++t) partner_.insert(partner_.end(), block_partners[t].begin(), block_partners[t].end());
 
   contacts_.clear();
-  for (std::size_t a = 0; a < n; ++a)
+  for (std::size_t a = 0; a < owned; ++a)
     for (std::size_t w = 0; w < walls.size(); ++w)
       if (walls[w].tangent_plane(reference_[a], domain_).distance < reach())
         contacts_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(w)});

@@ -32,7 +32,10 @@ class FluidPairList {
   FluidPairList(const Domain& domain, double support, double skin);
 
   // Builds pairs and wall contacts for these positions and remembers them.
-  void build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls);
+  // Positions from `owned` on are halo copies (fluid_exchange.hpp): no pair
+  // of two copies and no wall contact of a copy is listed.
+  void build(std::span<const Vec3> positions, const std::vector<WallSurface>& walls,
+             std::size_t owned = static_cast<std::size_t>(-1));
   // True when a particle moved more than half the skin since the last build.
   bool needs_rebuild(std::span<const Vec3> positions) const;
 

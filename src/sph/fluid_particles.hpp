@@ -1,6 +1,7 @@
 // The fluid particles, structure of arrays. Index range [0, owned()) holds the
-// particles this process integrates; [owned(), size()) is reserved for halo
-// copies (a later domain decomposition), so the loops need not change.
+// particles this rank integrates; [owned(), size()) holds halo copies of
+// other ranks' particles near this rank's box (fluid_exchange.hpp), which
+// the pair loop reads but nothing integrates.
 // density is the superficial density rho_bar (eq:continuity-SPH); the fluid
 // fraction eps and the external force per particle (f_a^int of
 // eq:momentum-SPH) are set by a coupling; alone, eps = 1 and the force is 0.
@@ -44,6 +45,19 @@ struct FluidParticles {
     owned_count = position.size();
   }
   double volume(std::size_t a) const { return mass[a] / density[a]; }
+
+  // Every per-particle array, in a fixed order (what a particle that moves
+  // to another rank takes along; keep_owned and permute work on them all).
+  template <class Visitor> void visit_arrays(Visitor&& v) {
+    v(position); v(velocity); v(density); v(mass); v(fluid_fraction); v(external_force); v(id);
+    v(acceleration); v(density_rate); v(pressure);
+  }
+  // Drops the halo copies: size() becomes owned().
+  void drop_halo();
+  // Keeps the owned particles with keep[i] != 0, in their order (no halo then).
+  void keep_owned(const std::vector<std::uint8_t>& keep);
+  // Reorders the owned particles (no halo): new index k holds old new_to_old[k].
+  void permute(const std::vector<std::uint32_t>& new_to_old);
   // Every array holds one value per particle, and reference_positions (the
   // neighbour list's) as many; else InputError (a corrupt checkpoint).
   void require_consistent(std::size_t reference_positions) const;

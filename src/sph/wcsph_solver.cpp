@@ -4,10 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "errors.hpp"
+
 namespace laden::sph {
 
 WcsphSolver::WcsphSolver(WcsphParameters parameters, const Kernel& kernel, const Domain& domain,
-                         std::vector<WallSurface> walls, FluidParticles particles)
+                         std::vector<WallSurface> walls, FluidParticles particles,
+                         std::optional<FluidDecomposition> decomposition)
     : parameters_(parameters),
       kernel_(kernel),
       domain_(domain),
@@ -24,6 +27,12 @@ WcsphSolver::WcsphSolver(WcsphParameters parameters, const Kernel& kernel, const
                                           build_wall_particles(domain, walls_, parameters.spacing, support, plane_z),
                                           list_.reach(), parameters.rates);
   }
+  if (decomposition && decomposition->comm.distributed()) {
+    const double depth = (adami_ ? 2.0 : 1.0) * list_.reach();
+    const std::array<bool, 3> periodic{domain.periodic[0], domain.periodic[1], domain.periodic[2]};
+    exchange_ = std::make_unique<FluidExchange>(std::move(*decomposition), depth, periodic);
+    exchange_->keep_own(particles_);
+  }
 }
 
 void WcsphSolver::evaluate() {
@@ -32,11 +41,12 @@ void WcsphSolver::evaluate() {
 }
 
 void WcsphSolver::build_lists(std::span<const Vec3> positions) {
-  list_.build(positions, ghost_walls());
+  list_.build(positions, ghost_walls(), particles_.owned());
   if (adami_) adami_->build(positions);
 }
 
 void WcsphSolver::initialize() {
+  if (exchange_) exchange_->build_halo(particles_);
   build_lists(particles_.position);
   ++builds_;
   evaluate();
@@ -45,7 +55,28 @@ void WcsphSolver::initialize() {
 void WcsphSolver::restore(FluidParticles particles, const std::vector<Vec3>& reference_positions) {
   particles.require_consistent(reference_positions.size());
   particles_ = std::move(particles);
-  build_lists(reference_positions);
+  if (!exchange_) {
+    build_lists(reference_positions);
+  } else {
+    // This rank's particles as the last rebuild placed them; the halo built
+    // at the reference positions, as it was, then given the current state.
+    auto& p = particles_;
+    if (p.owned() != p.size())
+      throw InputError("checkpoint: halo copies in a gathered fluid state; expected a checkpoint this program wrote");
+    std::vector<std::uint8_t> keep(p.owned());
+    std::vector<Vec3> reference;
+    for (std::size_t i = 0; i < p.owned(); ++i) {
+      keep[i] = exchange_->grid().owns(reference_positions[i]) ? 1 : 0;
+      if (keep[i]) reference.push_back(reference_positions[i]);
+    }
+    p.keep_owned(keep);
+    std::vector<Vec3> current(p.position.begin(), p.position.end());
+    std::copy(reference.begin(), reference.end(), p.position.begin());
+    exchange_->build_halo(p);
+    build_lists(p.position);
+    std::copy(current.begin(), current.end(), p.position.begin());
+    exchange_->update_halo(p);
+  }
   // Pressures are derived; recompute them from the restored densities.
   const auto& eos = parameters_.rates.eos;
   for (std::size_t a = 0; a < particles_.size(); ++a)
@@ -60,6 +91,11 @@ double WcsphSolver::stable_time_step() const {
   for (std::size_t a = 0; a < n; ++a) {
     max_speed2 = std::max(max_speed2, norm2(p.velocity[a]));
     max_acc2 = std::max(max_acc2, norm2(p.acceleration[a]));
+  }
+  if (exchange_) {
+    double largest[2] = {max_speed2, max_acc2};
+    exchange_->comm().max(largest, 2);
+    max_speed2 = largest[0], max_acc2 = largest[1];
   }
   const auto& r = parameters_.rates;
   return parameters_.time_step.step(kernel_smoothing_length(kernel_), r.eos.sound_speed, std::sqrt(max_speed2),
@@ -84,14 +120,24 @@ void WcsphSolver::advance(double dt) {
     p.velocity[a] = half_velocity_[a] + half * p.acceleration[a];
     p.density[a] = half_density_[a] + half * p.density_rate[a];
   }
-  if (list_.needs_rebuild(p.position)) {
+  bool rebuild = list_.needs_rebuild(p.position);
+  if (exchange_) rebuild = exchange_->comm().any(rebuild);
+  if (rebuild) {
+    if (exchange_) {
+      p.drop_halo();
+      exchange_->migrate(p, half_velocity_, half_density_);
+      exchange_->build_halo(p);
+    }
     build_lists(p.position);
     ++builds_;
+  } else if (exchange_) {
+    exchange_->update_halo(p);
   }
   evaluate();
   const auto& eos = parameters_.rates.eos;
+  const std::size_t owned = p.owned();  // after a migration, another count
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = 0; a < owned; ++a) {
     p.velocity[a] = half_velocity_[a] + half * p.acceleration[a];
     if (two_d) p.velocity[a].z = 0.0;
     p.density[a] = half_density_[a] + half * p.density_rate[a];
@@ -104,13 +150,50 @@ void WcsphSolver::scale_velocities(double factor) {
 }
 
 void WcsphSolver::check(double time) {
-  const double c = parameters_.rates.eos.sound_speed;
-  check_stability(particles_, time, parameters_.rates.eos.reference_density, c, parameters_.limits, domain_, walls_);
+  agree_on_failure(time);
   if (warned_fast_flow_) return;
-  if (auto warning = fast_flow_warning(particles_, time, c, parameters_.limits, domain_, walls_)) {
+  const double c = parameters_.rates.eos.sound_speed;
+  auto warning = fast_flow_warning(particles_, time, c, parameters_.limits, domain_, walls_);
+  if (exchange_) {
+    const std::string first = exchange_->comm().first_message(warning ? *warning : std::string());
+    warning = first.empty() ? std::nullopt : std::optional<std::string>(first);
+  }
+  if (warning) {
     warnings_.push_back(std::move(*warning));
     warned_fast_flow_ = true;
   }
+}
+
+void WcsphSolver::agree_on_failure(double time) {
+  const double c = parameters_.rates.eos.sound_speed;
+  const auto check = [&] {
+    check_stability(particles_, time, parameters_.rates.eos.reference_density, c, parameters_.limits, domain_, walls_);
+  };
+  if (!exchange_) return check();
+  std::string mine;
+  try {
+    check();
+  } catch (const NumericalError& e) {
+    mine = e.what();
+  }
+  const std::string first = exchange_->comm().first_message(mine);
+  if (!first.empty()) throw NumericalError(first);
+}
+
+FluidParticles WcsphSolver::gathered_particles(std::vector<Vec3>& reference_positions) const {
+  const auto& reference = list_.reference_positions();
+  if (!exchange_) {
+    FluidParticles copy = particles_;
+    copy.drop_halo();
+    reference_positions.assign(reference.begin(), reference.begin() + static_cast<std::ptrdiff_t>(copy.owned()));
+    return copy;
+  }
+  return gather_by_id(particles_, exchange_->comm(), reference, reference_positions);
+}
+
+std::uint64_t WcsphSolver::global_count() const {
+  const std::uint64_t mine = particles_.owned();
+  return exchange_ ? exchange_->comm().sum(mine) : mine;
 }
 
 }  // namespace laden::sph

@@ -8,15 +8,20 @@
 // The caller chooses dt (at most stable_time_step()), so a coupling can place
 // DEM sub-steps inside a fluid step. State that a restart needs: the
 // particles (with their last rates) and the neighbour list's reference
-// positions.
+// positions. Given a decomposition over more than one rank, the particles
+// are split over the ranks' boxes (fluid_exchange.hpp): each rank advances
+// its own, with halo copies of its neighbours', and the time step, the
+// rebuild decision and the guard's verdict are agreed by all.
 #pragma once
 #include <string>
 #include <utility>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "adami_walls.hpp"
 #include "domain.hpp"
+#include "fluid_exchange.hpp"
 #include "fluid_pair_list.hpp"
 #include "fluid_particles.hpp"
 #include "ghost_lattice.hpp"
@@ -40,12 +45,18 @@ struct WcsphParameters {
 
 class WcsphSolver {
  public:
+  // particles: all of the case's (every rank sets up the same case); over
+  // ranks each keeps those in its box.
   WcsphSolver(WcsphParameters parameters, const Kernel& kernel, const Domain& domain,
-              std::vector<WallSurface> walls, FluidParticles particles);
+              std::vector<WallSurface> walls, FluidParticles particles,
+              std::optional<FluidDecomposition> decomposition = std::nullopt);
 
   // Builds the neighbour list and evaluates the rates of the initial state.
   void initialize();
   // After restoring particles (with rates) and the list's reference positions.
+  // Over ranks: all particles in id order (a gathered checkpoint, written at
+  // any rank count); each rank keeps those whose reference position is in
+  // its box, as the last rebuild placed them.
   void restore(FluidParticles particles, const std::vector<Vec3>& reference_positions);
 
   double stable_time_step() const;
@@ -68,12 +79,22 @@ class WcsphSolver {
   const Domain& domain() const { return domain_; }
   const WcsphParameters& parameters() const { return parameters_; }
   std::uint64_t neighbour_builds() const { return builds_; }
+  // Over ranks: the exchange (its communicator); null on one rank.
+  const FluidExchange* exchange() const { return exchange_.get(); }
+  // Every rank's particles at rank 0 in id order, and the list's reference
+  // positions beside them (empty elsewhere). Collective over ranks; on one
+  // rank, a copy of the particles.
+  FluidParticles gathered_particles(std::vector<Vec3>& reference_positions) const;
+  // The fluid particles over all ranks.
+  std::uint64_t global_count() const;
   // The fixed wall particles of the "adami" model; null with "ghost".
   const AdamiWalls* wall_particles() const { return adami_.get(); }
 
  private:
   void evaluate();
   void build_lists(std::span<const Vec3> positions);
+  // Over ranks: the first rank's NumericalError from check, thrown on every rank.
+  void agree_on_failure(double time);
   // The walls the pair list and the ghosts see: none with "adami".
   const std::vector<WallSurface>& ghost_walls() const { return adami_ ? no_walls_ : walls_; }
 
@@ -89,6 +110,7 @@ class WcsphSolver {
   std::vector<double> half_density_;
   std::uint64_t builds_ = 0;
   std::unique_ptr<AdamiWalls> adami_;
+  std::unique_ptr<FluidExchange> exchange_;
   std::vector<WallSurface> no_walls_;
   std::vector<std::string> warnings_;
   bool warned_fast_flow_ = false;

@@ -1,0 +1,84 @@
+// The SPH fluid over MPI ranks: each rank owns the particles whose positions
+// lie in its box of the rank grid (parallel/rank_grid.hpp) and holds halo
+// copies of its neighbours' particles within `depth` of its faces, built as
+// the DEM's halo is (dem/sphere_exchange.hpp): three axes in turn, each in
+// both directions, a later axis forwarding what an earlier one brought, so
+// edge and corner neighbours arrive without messages of their own.
+//
+// Border pairs are computed on both sides: the pair loop runs over owned and
+// halo particles, and the rates of the halo copies are dropped. Periodic
+// neighbours come as copies with their raw positions and the pair terms take
+// the minimum image of the difference, as on one rank. The pair sums follow
+// the cell order of the particles a rank holds, so a particle's sums may
+// round differently at another rank count (as at another thread count): the
+// results agree to rounding, not bit for bit (docs/parallel.md).
+//
+// The depth is the pair list's reach (support + skin) with the paper's ghost
+// walls, twice that with the wall particles of Adami et al. (2012): a wall
+// particle's extrapolated state sums the fluid within its own support, so a
+// fluid particle at a border needs the fluid up to two reaches away.
+//
+// At each neighbour rebuild the particles that left the box move to their
+// new owner (with the integrator's half-step state), a rank's particles are
+// put in id order (so a restart at the same rank count continues bit for
+// bit), then the halo is built again; between rebuilds the halo copies get
+// new positions, velocities, densities and fluid fractions each step.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "communicator.hpp"
+#include "fluid_particles.hpp"
+#include "rank_grid.hpp"
+
+namespace laden::sph {
+
+struct FluidDecomposition {
+  parallel::Communicator comm;
+  parallel::RankGrid grid;
+};
+
+class FluidExchange {
+ public:
+  // InputError when a box is narrower than the depth (twice the depth along a
+  // periodic axis with two ranks, whose both neighbours are the same rank).
+  FluidExchange(FluidDecomposition decomposition, double depth, const std::array<bool, 3>& periodic);
+
+  const parallel::Communicator& comm() const { return d_.comm; }
+  const parallel::RankGrid& grid() const { return d_.grid; }
+  double depth() const { return depth_; }
+
+  // Keeps the owned particles whose positions lie in this rank's box, in id
+  // order (the set-up and a restart, which give every rank all particles).
+  void keep_own(FluidParticles& p) const;
+  // Sends every owned particle that left this rank's box to its owner, with
+  // its half-step velocity and density (the leapfrog's, by owned index), and
+  // takes in those that arrive; then puts them in id order. No halo allowed.
+  void migrate(FluidParticles& p, std::vector<Vec3>& half_velocity, std::vector<double>& half_density) const;
+  // Drops the halo and builds it again from the current positions.
+  void build_halo(FluidParticles& p);
+  // New positions, velocities, densities and fluid fractions of the copies.
+  void update_halo(FluidParticles& p) const;
+  std::size_t halo_count(const FluidParticles& p) const { return p.size() - p.owned(); }
+
+ private:
+  struct Swap {
+    int to = -1, from = -1;
+    std::vector<std::uint32_t> send;
+    std::size_t first = 0, count = 0;
+  };
+  void migrate_one_box(FluidParticles& p, std::vector<Vec3>& half_velocity, std::vector<double>& half_density) const;
+
+  FluidDecomposition d_;
+  double depth_;
+  std::vector<Swap> swaps_;
+  mutable std::vector<char> out_, in_;
+};
+
+// Every rank's owned particles at rank 0, in id order (empty elsewhere), with
+// the values of one more per-particle array (the neighbour list's reference
+// positions) gathered alongside into `extra`. Collective.
+FluidParticles gather_by_id(const FluidParticles& local, const parallel::Communicator& comm,
+                            const std::vector<Vec3>& local_extra, std::vector<Vec3>& extra);
+
+}  // namespace laden::sph

@@ -1,0 +1,41 @@
+"""Compares two SPH runs' VTK fluid frames particle by particle (by id), read
+with VTK's own XML reader: prints the largest difference of position and
+density over the largest magnitude of each, and of velocity over the case's
+velocity scale (sqrt(g H): a fluid near rest has no velocity of its own to
+measure rounding against), and exits 1 when any exceeds the tolerance
+(mpi_sph_ranks.sh)."""
+import sys
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+
+def load(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    points, fields = data.GetPoints(), data.GetPointData()
+    ids, velocity, density = fields.GetArray("id"), fields.GetArray("velocity"), fields.GetArray("density")
+    return {int(ids.GetValue(i)): (points.GetPoint(i), velocity.GetTuple3(i), (density.GetValue(i),))
+            for i in range(data.GetNumberOfPoints())}
+
+
+def main(reference_file, other_file, tolerance, velocity_scale, label):
+    a, b = load(reference_file), load(other_file)
+    if not a or sorted(a) != sorted(b):
+        print(f"FAIL {label}: the frames hold {len(a)} and {len(b)} particles, or other ids")
+        return 1
+    worst = []
+    for k, name in enumerate(("x", "u", "rho")):
+        scale = velocity_scale if name == "u" else max(max(abs(c) for c in v[k]) for v in a.values())
+        diff = max(max(abs(p - q) for p, q in zip(a[i][k], b[i][k])) for i in a)
+        worst.append((name, diff / scale))
+    text = ", ".join(f"{name} {rel:.2e}" for name, rel in worst)
+    ok = all(rel <= tolerance for _, rel in worst)
+    print(f"{'ok  ' if ok else 'FAIL'} {label}: {len(a)} particles, largest difference over the scale: {text}"
+          f" (tolerance {tolerance:g})")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5]))
