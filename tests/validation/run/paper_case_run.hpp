@@ -4,6 +4,8 @@
 // and summary.json. Shared by the SPH validation tests of this folder.
 #pragma once
 #include <cstdlib>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,7 +27,9 @@ inline PaperCaseRun run_paper_case(const std::string& folder, const std::string&
                                    const std::vector<std::string>& sets, const std::string& extra = "") {
   namespace fs = std::filesystem;
   PaperCaseRun r;
-  r.out = fs::temp_directory_path() / folder / out_name;
+  // The process id in the folder: two checkouts' suites running at once on
+  // one machine do not share a run folder either.
+  r.out = fs::temp_directory_path() / (folder + "." + std::to_string(::getpid())) / out_name;
   fs::remove_all(r.out);
   fs::create_directories(r.out.parent_path());
   std::string command = std::string(LADEN_BINARY) + " run " + LADEN_SOURCE_DIR + "/cases/paper/" + name +
