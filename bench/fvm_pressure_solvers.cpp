@@ -133,14 +133,16 @@ int main(int argc, char** argv) {
     for (const std::string name : {"multigrid_cg", "hypre_pfmg_cg", "hypre_smg_cg"}) {
       Stats setup, solve;
       SolveReport report;
-      for (int r = 0; r < repeat; ++r) {
+      for (int r = -1; r < repeat; ++r) {  // r = -1: an untimed warm-up (first touch of the memory)
         auto solver = make(name);
         auto start = std::chrono::steady_clock::now();
         solver->setup(A);
-        setup.add(seconds_since(start));
+        const double setup_time = seconds_since(start);
         std::vector<double> x(A.size(), 0.0);
         start = std::chrono::steady_clock::now();
         report = solver->solve(b, x, SolverControl{tolerance, 1000});
+        if (r < 0) continue;
+        setup.add(setup_time);
         solve.add(seconds_since(start));
       }
       std::printf("%-32s %-14s %10.2f %6.0f%% %12.2f %6.0f%% %6d %10.2e%s\n", s.label.c_str(), name.c_str(),

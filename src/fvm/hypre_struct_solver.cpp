@@ -184,6 +184,10 @@ struct HypreStructSolver::Impl {
       HYPRE_StructPFMGSetRAPType(preconditioner, 0);    // Galerkin coarse operators
       HYPRE_StructPFMGSetNumPreRelax(preconditioner, 1);
       HYPRE_StructPFMGSetNumPostRelax(preconditioner, 1);
+      // Smooth on every level: hypre's default skips some, 15 instead of 12
+      // iterations on the 64^3 systems of bench/fvm_pressure_solvers.sh;
+      // 2 sweeps (8 iterations) cost more than they save there.
+      HYPRE_StructPFMGSetSkipRelax(preconditioner, 0);
 
     } else {
       check(HYPRE_StructSMGCreate(comm, &preconditioner), "HYPRE_StructSMGCreate");
@@ -275,8 +279,11 @@ SolveReport HypreStructSolver::solve(const std::vector<double>& b, std::vector<d
   int lower[3] = {h.lower[0], h.lower[1], h.lower[2]}, upper[3] = {h.upper[0], h.upper[1], h.upper[2]};
   check(HYPRE_StructVectorSetBoxValues(h.rhs, lower, upper, rhs_.data()), "HYPRE_StructVectorSetBoxValues");
   check(HYPRE_StructVectorAssemble(h.rhs), "HYPRE_StructVectorAssemble");
-  // The L1 target as a 2-norm one; a few more rounds if the shape of r changed.
-  double target = 0.9 * control.tolerance * norm_factor * shape;
+  // The L1 target T as a 2-norm one: |r|_2 <= |r|_1, so |r|_2 <= T is needed
+  // and never solves too far; if laden's residual is not met yet, hypre goes
+  // on from x with T scaled by the shape |r|_2 / |r|_1 of the residual then.
+  const double target_l1 = control.tolerance * norm_factor;
+  double target = target_l1;
   for (int round = 0; round < 4 && report.iterations < control.max_iterations; ++round) {
     check(HYPRE_StructVectorSetBoxValues(h.solution, lower, upper, x.data()), "HYPRE_StructVectorSetBoxValues");
     check(HYPRE_StructVectorAssemble(h.solution), "HYPRE_StructVectorAssemble");
@@ -299,7 +306,7 @@ SolveReport HypreStructSolver::solve(const std::vector<double>& b, std::vector<d
       report.converged = true;
       break;
     }
-    target = std::min(0.5 * target, 0.9 * control.tolerance * norm_factor * shape);
+    target = std::min(0.5 * target, 0.9 * target_l1 * shape);
   }
   return report;
 }

@@ -23,9 +23,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name) {
     return std::make_unique<ConjugateGradientSolver>(name, std::make_unique<JacobiPreconditioner>());
   if (name == "eigen_cg_diagonal") return std::make_unique<EigenConjugateGradientSolver>(false);
   if (name == "eigen_cg_ichol") return std::make_unique<EigenConjugateGradientSolver>(true);
-  // The whole grid on this rank (StructBlock's default). SMG is not offered:
-  // on the singular pressure system its V-cycle lets the constant grow until
-  // the mean removal loses the solution's digits (hypre_struct_solver_test.cpp).
+  // The whole grid on this rank (StructBlock's default). SMG (the class's
+  // StructPreconditioner::smg) is not offered: 5-13 times slower per solve
+  // than PFMG on the pressure systems (bench/fvm_pressure_solvers.sh), and it
+  // fails on a periodic axis of odd extent.
   if (name == "hypre_pfmg_cg") return std::make_unique<HypreStructSolver>(name, StructPreconditioner::pfmg);
   throw InputError(fmt::format("unknown linear solver \"{}\"; expected one of: {}", name,
                                fmt::join(linear_solver_names(), ", ")));

@@ -2,8 +2,7 @@
 # The FVM with hypre's PCG + PFMG as the pressure solver (fvm.pressure_solver =
 # "hypre_pfmg_cg", src/fvm/hypre_struct_solver.*) gives the default
 # multigrid_cg's flow: the lid-driven cavity (a closed box: the singular
-# pressure system) and the channel Poiseuille case (periodic along x and z),
-# both solved to 1e-10. Two solutions within tol of the same discrete system
+# pressure system), also periodic along z (9 cells), both solved to 1e-10. Two solutions within tol of the same discrete system
 # differ by about tol in the velocity, so the kinetic energy and the peak speed
 # of every sampled step agree to 1e-6 relative. A plain `laden run` (no mpirun):
 # the adaptor initialises MPI itself.
@@ -48,14 +47,14 @@ for solver in multigrid_cg hypre_pfmg_cg; do
 done
 compare cavity "$work/cavity_multigrid_cg" "$work/cavity_hypre_pfmg_cg"
 
-channel=$source_dir/cases/fvm/channel_poiseuille.toml
+# Periodic along z, of an odd extent (hypre's periodic wrap of the grid).
 for solver in multigrid_cg hypre_pfmg_cg; do
-  run "$channel" "channel_$solver" $solver --set case.end_time=20 --set case.output_interval=20
+  run "$cavity" "periodic_$solver" $solver --set 'fvm.cells=[12,12,9]' --set 'domain.periodic=["z"]' \
+    --set case.end_time=0.1 --set case.output_interval=0.1
 done
-compare channel "$work/channel_multigrid_cg" "$work/channel_hypre_pfmg_cg"
+compare "periodic cavity" "$work/periodic_multigrid_cg" "$work/periodic_hypre_pfmg_cg"
 
-grep -q '"fvm.pressure_solver": "hypre_pfmg_cg"' "$work/cavity_hypre_pfmg_cg/summary.json" 2>/dev/null ||
-  grep -q 'hypre_pfmg_cg' "$work/cavity_hypre_pfmg_cg/summary.json" || report "summary.json does not name the solver"
+grep -q 'hypre_pfmg_cg' "$work/cavity_hypre_pfmg_cg/summary.json" || report "summary.json does not name the solver"
 
 if [ $failures -eq 0 ]; then echo "fvm_hypre_pressure: ok"; fi
 exit $failures

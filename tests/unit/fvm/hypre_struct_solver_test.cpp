@@ -110,9 +110,10 @@ TEST(HypreStructSolver, DirichletSinesConvergeAtSecondOrder) {
       std::printf("%s %d^3: %d iterations, max error %.3e\n", name.c_str(), cells, report.iterations,
                   error[index - 1]);
     }
-    // Second order: about 1/4 per halving of h; the error at 16^3 is a few
-    // per mille of the amplitude 1 (pi^2 h^2 / 8 bounds the leading term).
-    EXPECT_LT(error[0], pi * pi / (16.0 * 16.0) / 8.0 * 3.0) << name;
+    // Second order: about 1/4 per halving of h. The bound at 16^3 (1% of the
+    // amplitude 1) only says the solution is the discretisation's: a wrong
+    // operator or a solve stopped early is off by O(1) and keeps no ratio.
+    EXPECT_LT(error[0], 0.01) << name;
     EXPECT_GT(error[1] / error[0], 0.2) << name;
     EXPECT_LT(error[1] / error[0], 0.3) << name;
   }
