@@ -18,10 +18,11 @@
 // and MPI is finalised at exit.
 //
 // Tolerance: laden's normalised L1 residual (linear_solver.hpp), not hypre's
-// relative 2-norm. The target sum|r| <= tol * factor is handed to hypre as an
-// absolute 2-norm tolerance scaled by the initial residual's |r|_2 / |r|_1;
+// relative 2-norm. The target T = tol * factor on sum|r| is handed to hypre
+// as the absolute 2-norm tolerance T (|r|_2 <= |r|_1: needed, never too far);
 // after hypre returns, laden's own residual of the true r = b - A x decides,
-// and hypre continues from x with a tighter target if it is not yet met.
+// and hypre continues from x with T scaled by that r's |r|_2 / |r|_1 if it is
+// not yet met.
 #pragma once
 #include <array>
 #include <memory>
