@@ -66,6 +66,16 @@ void declare_sph_keys(Schema& schema) {
   schema.real("sph.packing.pressure", 0.3, "packing: uniform background pressure, in units of rho0 c^2").positive();
   schema.real("sph.packing.damping_rate", 200.0, "packing: velocity damping rate, 1/s: u *= 1/(1 + rate dt)")
       .non_negative();
+  schema.real("sph.packing.gravity_duration", 0.0,
+              "packing, second stage: s of fluid time the packed fill relaxes under the run's own conditions "
+              "(gravity, hydrostatic densities, the case's walls, the free surface free) before t = 0, so the run "
+              "starts from the equilibrium of its discrete equations (src/run/sph_gravity_relaxation.hpp, "
+              "docs/sph.md); needs sph.packing.steps > 0; 0: no second stage")
+      .non_negative();
+  schema.real("sph.packing.gravity_damping_rate", 10.0,
+              "packing, second stage: velocity damping rate, 1/s: u *= 1/(1 + rate dt); light, so the slow "
+              "re-arrangement is not over-damped")
+      .non_negative();
   schema.real("sph.obstacle_clearance", 0.5,
               "no particle is generated closer than this to a cylinder, in units of dx")
       .non_negative();

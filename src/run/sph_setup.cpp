@@ -8,6 +8,7 @@
 #include "errors.hpp"
 #include "lattice.hpp"
 #include "simd_choice.hpp"
+#include "sph_gravity_relaxation.hpp"
 #include "sph_packing.hpp"
 
 namespace laden::run {
@@ -144,6 +145,15 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
     }
     c.particles.add(positions[k], Vec3{}, rho, rho * pt.cell_volume);
   }
+
+  GravityRelaxationSettings relaxation;
+  relaxation.duration = config.real("sph.packing.gravity_duration");
+  relaxation.damping_rate = config.real("sph.packing.gravity_damping_rate");
+  if (relaxation.duration > 0.0 && packing.steps == 0)
+    config.fail("sph.packing.gravity_duration", "0 when sph.packing.steps = 0 (the second stage relaxes the packed fill)");
+  sph::WcsphParameters relaxing = p;
+  relaxing.rates.gravity = c.gravity;  // the case's, whatever a delayed body force does in the run
+  c.particles = relax_under_gravity(relaxing, c.kernel, domain, c.walls, std::move(c.particles), relaxation);
   return c;
 }
 
