@@ -6,8 +6,9 @@
 // cross-key checks run (a full-size paper case, about 48 MB, takes 7 s to
 // build under the fuzzer's instrumentation: the long run's one timeout,
 // kept in fuzz/regressions/case_reader/), and its SPH packing, which runs
-// the fluid solver before t = 0, is at most 100 steps (more is a run, not
-// reading: a mutated step count would only time out). Bad input must end in InputError (exit 2), or
+// the fluid solver before t = 0, is at most 100 steps and 0.01 s under
+// gravity (more is a run, not reading: a mutated step count or duration
+// would only time out). Bad input must end in InputError (exit 2), or
 // NumericalError (exit 3) for a set-up that fails numerically; any other
 // exception, a crash or a sanitizer report is a finding.
 #include <cstdint>
@@ -64,7 +65,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const run::MemoryEstimate memory = run::estimate_memory(config, domain);
     io::OutputDir nowhere(std::filesystem::temp_directory_path() / "laden-fuzz-unused");  // never written
     run::MonitorSet monitors(config, domain, nowhere, config.string("fluid.method"));
-    const bool short_packing = config.integer("sph.packing.steps") <= 100;
+    const bool short_packing =
+        config.integer("sph.packing.steps") <= 100 && config.real("sph.packing.gravity_duration") <= 0.01;
     if (memory.total() < 16e6 && short_packing) registry.make(config.string("fluid.method"), config, domain, nowhere);
   } catch (const InputError&) {
     return 0;  // bad input, told apart: what the program answers with exit 2

@@ -70,7 +70,7 @@ void declare_sph_keys(Schema& schema) {
               "packing, second stage: s of fluid time the packed fill relaxes under the run's own conditions "
               "(gravity, hydrostatic densities, the case's walls, the free surface free) before t = 0, so the run "
               "starts from the equilibrium of its discrete equations (src/run/sph_gravity_relaxation.hpp, "
-              "docs/sph.md); needs sph.packing.steps > 0; 0: no second stage")
+              "docs/sph.md); only after the first stage (sph.packing.steps > 0); 0: no second stage")
       .non_negative();
   schema.real("sph.packing.gravity_damping_rate", 10.0,
               "packing, second stage: velocity damping rate, 1/s: u *= 1/(1 + rate dt); light, so the slow "

@@ -146,11 +146,11 @@ SphCase sph_case_from_config(const Config& config, const Domain& domain) {
     c.particles.add(positions[k], Vec3{}, rho, rho * pt.cell_volume);
   }
 
+  // The second stage relaxes the packed fill: with sph.packing.steps = 0 the
+  // case starts on the lattice as generated, both stages off.
   GravityRelaxationSettings relaxation;
-  relaxation.duration = config.real("sph.packing.gravity_duration");
+  relaxation.duration = packing.steps > 0 ? config.real("sph.packing.gravity_duration") : 0.0;
   relaxation.damping_rate = config.real("sph.packing.gravity_damping_rate");
-  if (relaxation.duration > 0.0 && packing.steps == 0)
-    config.fail("sph.packing.gravity_duration", "0 when sph.packing.steps = 0 (the second stage relaxes the packed fill)");
   sph::WcsphParameters relaxing = p;
   relaxing.rates.gravity = c.gravity;  // the case's, whatever a delayed body force does in the run
   c.particles = relax_under_gravity(relaxing, c.kernel, domain, c.walls, std::move(c.particles), relaxation);

@@ -48,7 +48,7 @@ check_case poiseuille "$src/cases/paper/poiseuille.toml" 0.002 "fluid.gravity=[9
 single="$src/cases/paper/single_particle.toml"
 check_case sph_dem_single "$single" 0.03 "fluid.viscosity=0.002" --set fluid.method=sph --set sph.spacing=0.008 \
   --set sph.smoothing_length=0.012 --set sph.settling.duration=0.01 --set coupling.release_time=0.02 \
-  --set sph.packing.steps=50  # the restart packs again: 50 steps keep that in the test, 5000 cost 15 s a run
+  --set sph.packing.steps=50 --set sph.packing.gravity_duration=0.01  # the restart packs again: 50 steps and 0.01 s under gravity keep both stages in the test, the case's 5000 steps and 1 s cost 25 s a run
 check_case fvm_dem_single "$single" 0.05 "fluid.viscosity=0.002" --set fluid.method=fvm --set coupling.release_time=0.03
 # The block-settling analysis (layer fractions, level pressures, the FVM's
 # per-layer history) continues across the restart too.

@@ -20,7 +20,7 @@ bed="$src/cases/demo/settling_bed.toml"
 sph=(--set case.end_time=0.002 --set "sph.analysis.times=[0.001]")
 sph_dem=(--set case.end_time=0.03 --set sph.spacing=0.008 --set sph.smoothing_length=0.012
          --set sph.settling.duration=0.01 --set coupling.release_time=0.02
-         --set sph.packing.steps=50)  # the case packs 5000 steps (about 15 s); 50 keep the packing in the run
+         --set sph.packing.steps=50 --set sph.packing.gravity_duration=0.01)  # the case packs 5000 steps and 1 s under gravity (about 25 s); 50 steps and 0.01 s keep both stages in the run
 dem=(--set case.end_time=0.02)
 
 # An unknown value: exit 2, the key and the value named, no output folder.

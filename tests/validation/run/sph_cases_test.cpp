@@ -155,46 +155,67 @@ TEST(SphPaperCases, UnstableRunStopsWithExitCode3) {
 
 // Issue 13: water at rest in the single-particle container stays at rest:
 // its rms velocity 1.2 s after the start is below 0.7 mm/s, 1% of the 2 mm
-// sphere's terminal velocity (the issue's threshold). The case file's fluid
-// (Wendland C2, artificial viscosity 0.05, its 0.3 s of settling, its packing
-// sph.packing.steps) with the one-way runs' delta-SPH 0.1, at dx = 8 mm,
-// h = 12 mm (the quick tier's fluid): the case file's dx = 5.33 mm takes
-// 85-95 s per run on one thread, too long for the suite (measured there:
-// 0.64 mm/s with the ghosts, docs/sph.md). On the simple cubic start lattice
-// the fluid is not still: under a positive pressure the lattice's long
-// transverse waves have a negative stiffness (docs/sph.md), and the columns
-// along the walls slide (rms 1.55 mm/s with the ghosts, 1.21 mm/s with adami
-// at 1.2 s); the packing (src/run/sph_packing.hpp) starts it on a stable
-// arrangement.
-static double rms_velocity_of_fluid_at_rest(const std::string& wall_model) {
+// sphere's terminal velocity (the issue's threshold), and so is the largest
+// rms once the settling ends (0.3 s): a one-way sphere falls through the
+// fluid from then on. The case file's fluid (Wendland C2, artificial
+// viscosity 0.05, its 0.3 s of settling, its packing sph.packing.*, both
+// stages) with the one-way runs' delta-SPH 0.1, at dx = 8 mm, h = 12 mm (the
+// quick tier's fluid): the case file's dx = 5.33 mm takes 2-3 min per run on
+// one thread, too long for the suite (measured there with the ghosts: 0.34
+// mm/s at 1.2 s, at most 0.51 mm/s, docs/sph.md). On the simple cubic start
+// lattice the fluid is not still: under a positive pressure the lattice's
+// long transverse waves have a negative stiffness (docs/sph.md), and the
+// columns along the walls slide (rms 1.55 mm/s with the ghosts, 1.21 mm/s
+// with adami at 1.2 s); the packing's first stage (src/run/sph_packing.hpp)
+// starts it on a stable arrangement, but of its own conditions (0.52 mm/s at
+// 1.2 s, at most 0.82 after the settling with the ghosts); its second stage
+// (src/run/sph_gravity_relaxation.hpp) relaxes it to the run's equilibrium
+// under gravity.
+struct FluidAtRest {
+  double rms_at_end = 0.0;          // m/s, at t = 1.2 s
+  double largest_after_settling = 0.0;  // m/s, t >= 0.3 s
+};
+
+static FluidAtRest fluid_at_rest(const std::string& wall_model) {
   const CaseRun r = run_case("single_particle", "single_particle_fluid_only_" + wall_model,
                              {"solids.spheres=[]", "sph.spacing=0.008", "sph.smoothing_length=0.012",
                               "sph.density_diffusion=0.1", "case.end_time=1.2", "case.output_interval=0.0",
                               "sph.wall.model=\"" + wall_model + "\""});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::ifstream series(r.out / "series.csv");
-  std::string line, last;
+  std::string line;
   std::getline(series, line);
   EXPECT_EQ(line.rfind("t,dt,kinetic_energy,", 0), 0u) << line;
-  while (std::getline(series, line))
-    if (!line.empty()) last = line;
-  std::stringstream row(last);
-  std::string t, dt, kinetic;
-  std::getline(row, t, ','), std::getline(row, dt, ','), std::getline(row, kinetic, ',');
   const double mass = 1000.0 * 0.1001 * 0.1001 * 0.1159;  // rho0 times the case file's fill box
-  const double rms = std::sqrt(2.0 * std::stod(kinetic) / mass);
-  std::cout << "fluid at rest (" << wall_model << "): rms velocity " << 1000 * rms << " mm/s at t = " << t << " s\n";
-  return rms;
+  FluidAtRest still;
+  double t_end = 0.0;
+  while (std::getline(series, line)) {
+    if (line.empty()) continue;
+    std::stringstream row(line);
+    std::string t, dt, kinetic;
+    std::getline(row, t, ','), std::getline(row, dt, ','), std::getline(row, kinetic, ',');
+    const double rms = std::sqrt(2.0 * std::stod(kinetic) / mass);
+    t_end = std::stod(t);
+    still.rms_at_end = rms;
+    if (t_end >= 0.3) still.largest_after_settling = std::max(still.largest_after_settling, rms);
+  }
+  std::cout << "fluid at rest (" << wall_model << "): rms velocity " << 1000 * still.rms_at_end << " mm/s at t = "
+            << t_end << " s, at most " << 1000 * still.largest_after_settling << " mm/s after the settling\n";
+  return still;
 }
 
 constexpr double still_rms_velocity = 0.7e-3;  // m/s, issue 13: 1% of the 2 mm sphere's terminal velocity
 
 TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillGhostWalls) {
-  EXPECT_LT(rms_velocity_of_fluid_at_rest("ghost"), still_rms_velocity);
+  const auto still = fluid_at_rest("ghost");
+  EXPECT_LT(still.rms_at_end, still_rms_velocity);
+  EXPECT_LT(still.largest_after_settling, still_rms_velocity);
 }
 
 TEST(SphPaperCases, FluidAtRestInTheSingleParticleContainerStaysStillAdamiWalls) {
-  EXPECT_LT(rms_velocity_of_fluid_at_rest("adami"), still_rms_velocity);
+  const auto still = fluid_at_rest("adami");
+  EXPECT_LT(still.rms_at_end, still_rms_velocity);
+  EXPECT_LT(still.largest_after_settling, still_rms_velocity);
 }
 
 // The coupled SPH fluid starts from the packed fill too (issue 13): once the
