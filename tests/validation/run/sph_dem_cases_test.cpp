@@ -7,8 +7,11 @@
 //     the bottom clearance); one-way terminal velocity within 1% of the
 //     analytic value for d = 2, 4, 8 mm; for d = 8 mm two-way is slower than
 //     one-way. The fill is packed (sph.packing, docs/sph.md) with 500 steps
-//     at this spacing instead of the case's 5000: measured one-way, 1 thread,
-//     d = 2 / 4 / 8 mm: packing 500 steps +0.61% / -0.49% / -0.73%, 1000
+//     at this spacing instead of the case's 5000, then the case's second
+//     stage (1 s under gravity at 10/s, about 12 s CPU a run): measured
+//     one-way, 1 thread, d = 2 / 4 / 8 mm: +0.02% / -0.07% / -0.46% (0.3 s
+//     of the second stage: -0.66% at 8 mm). Without the second stage:
+//     packing 500 steps +0.61% / -0.49% / -0.73%, 1000
 //     steps +0.52% / -0.48% / -0.83%, 2000 steps (d = 2 mm) +0.54%, 5000
 //     steps (d = 8 mm) -0.75%; not packed, +3.56% / -0.31% / -0.60% (the
 //     lattice's drift moves the 2 mm sphere).
