@@ -21,7 +21,8 @@
 // velocities damped at `sph.packing.damping_rate`. The particles end in a
 // local minimum of the potential, a stable arrangement; the caller then sets
 // the densities (hydrostatic or uniform) at the packed positions and the
-// case starts at rest from there.
+// case starts at rest from there, or from the second stage's relaxation
+// under gravity (sph_gravity_relaxation.hpp, sph.packing.gravity_duration).
 #pragma once
 #include <cstdint>
 #include <vector>
