@@ -12,6 +12,12 @@ std::filesystem::path OutputDir::file(const std::string& relative) const {
   return path;
 }
 
+std::filesystem::path OutputDir::shared_file(const std::string& relative) const {
+  const auto path = shared_ / relative;
+  std::filesystem::create_directories(path.parent_path());
+  return path;
+}
+
 void OutputDir::log(const std::string& line, bool echo) {
   if (!log_.is_open()) log_.open(file("log.txt"), std::ios::app);
   log_ << line << '\n';

@@ -101,7 +101,7 @@ RunOutcome run_case(const RunRequest& request) {
   refuse_when_too_big(memory, config);  // before anything is allocated
 
   const auto registry = full_registry();
-  io::OutputDir out(out_path, comm.rank() == 0);  // created on first write, after validation; rank 0 speaks
+  io::OutputDir out(out_path, comm.rank() == 0, requested);  // created on first write, after validation; rank 0 speaks
   auto simulation = registry.make(config.string("fluid.method"), config, domain, out);
   MonitorSet{config, domain, out, config.string("fluid.method")};  // bad [[monitors]]: exit 2, nothing written
 

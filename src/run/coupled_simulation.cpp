@@ -162,6 +162,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
   }
 
   std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
+    if (!fluid_ && dem_->exchange())  // each rank's own spheres, a piece of the frame
+      return {write_dem_frame(out, frame, dem_->particles(), vtk_format_, &dem_->exchange()->comm())};
     if (!fluid_) return {write_dem_frame(out, frame, spheres(), vtk_format_)};
     return {fluid_->write_frame(out, frame), write_dem_frame(out, frame, dem_->particles(), vtk_format_)};
   }

@@ -10,6 +10,7 @@
 
 #include "dem_setup.hpp"
 #include "errors.hpp"
+#include "point_frame.hpp"
 #include "vtk_writer.hpp"
 
 namespace laden::run {
@@ -140,7 +141,8 @@ void write_spheres_csv(const std::filesystem::path& file, const dem::ParticleSto
   if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
-FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& p, io::VtkFormat format) {
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& p, io::VtkFormat format,
+                          const parallel::Communicator* comm) {
   const std::size_t n = p.owned();
   std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
   std::vector<io::ScalarField> scalars{{"radius", {}}, {"id", {}}, {"clump", {}}, {"fixed", {}}, {"speed", {}}};
@@ -155,9 +157,7 @@ FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStor
   std::vector<io::VectorField> vectors{{"velocity", {p.velocity.begin(), p.velocity.begin() + n}},
                                        {"angular_velocity", {p.angular_velocity.begin(), p.angular_velocity.begin() + n}},
                                        {"force", {p.force.begin(), p.force.begin() + n}}};
-  const std::string file = fmt::format("vtk/particles_{:06d}.vtp", frame);
-  io::write_vtp(out.file(file), points, scalars, vectors, format);
-  return {"particles", file};
+  return write_point_frame(out, "particles", frame, comm, points, scalars, vectors, format);
 }
 
 namespace {

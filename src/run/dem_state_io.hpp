@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "communicator.hpp"
 #include "dem_solver.hpp"
 #include "simulation.hpp"
 #include "vtk_format.hpp"
@@ -35,7 +36,9 @@ void load_gathered_dem_state(io::CheckpointReader& in, dem::DemSolver& solver);
 void write_spheres_csv(const std::filesystem::path& file, const dem::ParticleStore& spheres);
 
 // VTK frame of the spheres: radius, id, clump, fixed, velocity, angular velocity, force.
-FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& spheres, io::VtkFormat format);
+// comm: over MPI ranks, each rank's own spheres as its piece (point_frame.hpp).
+FrameFile write_dem_frame(io::OutputDir& out, int frame, const dem::ParticleStore& spheres, io::VtkFormat format,
+                          const parallel::Communicator* comm = nullptr);
 
 // A DEM-only run's series.csv (energies, speeds, contacts, bed heights) and results.
 std::vector<std::string> dem_series_columns();

@@ -9,6 +9,7 @@
 
 #include "errors.hpp"
 #include "parallel_setup.hpp"
+#include "point_frame.hpp"
 #include "sph_analysis.hpp"
 #include "sph_checkpoint.hpp"
 #include "sph_fluid_fields.hpp"
@@ -113,7 +114,8 @@ class SphSimulation final : public Simulation {
   }
 
   std::vector<FrameFile> write_frame(io::OutputDir& out, int frame) override {
-    const auto& p = fluid();
+    // Over ranks each rank's own particles, a piece of the frame (point_frame.hpp).
+    const auto& p = solver_.particles();
     const std::size_t n = p.owned();
     std::vector<Vec3> points(p.position.begin(), p.position.begin() + n);
     std::vector<io::ScalarField> scalars{{"density", {}}, {"pressure", {}}, {"eps", {}}, {"id", {}}};
@@ -124,9 +126,9 @@ class SphSimulation final : public Simulation {
       scalars[3].values.push_back(static_cast<double>(p.id[a]));
     }
     std::vector<io::VectorField> vectors{{"velocity", {p.velocity.begin(), p.velocity.begin() + n}}};
-    const std::string file = fmt::format("vtk/fluid_{:06d}.vtp", frame);
-    io::write_vtp(out.file(file), points, scalars, vectors, vtk_format_);
-    return {{"fluid", file}};
+    const auto* exchange = solver_.exchange();
+    return {write_point_frame(out, "fluid", frame, exchange ? &exchange->comm() : nullptr, points, scalars, vectors,
+                              vtk_format_)};
   }
 
   void observe(io::OutputDir& out) override {

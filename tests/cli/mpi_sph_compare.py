@@ -1,16 +1,24 @@
-"""Compares two SPH runs' VTK fluid frames particle by particle (by id), read
-with VTK's own XML reader: prints the largest difference of position and
+"""Compares two SPH runs' last VTK fluid frames (the last entry of each run's
+fluid.pvd: a .vtp, or over MPI ranks a .pvtp of one piece per rank) particle
+by particle (by id), read with VTK's own XML readers: prints the largest difference of position and
 density over the largest magnitude of each, and of velocity over the case's
 velocity scale (sqrt(g H): a fluid near rest has no velocity of its own to
 measure rounding against), and exits 1 when any exceeds the tolerance
 (mpi_sph_ranks.sh)."""
+import os
 import sys
+import xml.etree.ElementTree as ElementTree
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
+
+
+def last_frame(run):
+    collection = ElementTree.parse(os.path.join(run, "fluid.pvd")).getroot()
+    return os.path.join(run, collection.findall("./Collection/DataSet")[-1].get("file"))
 
 
 def load(path):
-    reader = vtkXMLPolyDataReader()
+    reader = vtkXMLPPolyDataReader() if path.endswith(".pvtp") else vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
     data = reader.GetOutput()
@@ -20,8 +28,8 @@ def load(path):
             for i in range(data.GetNumberOfPoints())}
 
 
-def main(reference_file, other_file, tolerance, velocity_scale, label):
-    a, b = load(reference_file), load(other_file)
+def main(reference_run, other_run, tolerance, velocity_scale, label):
+    a, b = load(last_frame(reference_run)), load(last_frame(other_run))
     if not a or sorted(a) != sorted(b):
         print(f"FAIL {label}: the frames hold {len(a)} and {len(b)} particles, or other ids")
         return 1

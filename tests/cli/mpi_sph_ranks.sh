@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The SPH fluid over MPI ranks (docs/parallel.md). Three cases, each run
 # without mpirun and then on several rank grids; the last VTK frames are
-# compared particle by particle (by id, VTK's own reader) with the run
-# without mpirun, within 1e-12 (issue: "within 1e-12 relative after 1,000
+# compared particle by particle (by id, VTK's own readers; over ranks the
+# frame is a .pvtp of one piece per rank) with the run without mpirun, within 1e-12 (issue: "within 1e-12 relative after 1,000
 # steps"; the pair sums follow the cell order of the particles a rank holds,
 # so they may round differently, as at another thread count):
 #   dam:   a 2D dam break (cases/sph/dam_break_2d.toml, the column raised to
@@ -25,7 +25,6 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS
 export OMPI_MCA_rmaps_base_oversubscribe=1
 mpi() { timeout 300 mpirun --oversubscribe -np "$@"; }
 digest() { grep -o '"state_digest": "[0-9a-f]*"' "$1/summary.json" | cut -d'"' -f4; }
-last_frame() { ls "$1"/vtk/fluid_*.vtp | tail -1; }
 
 run_case() {  # name, command...
   local name=$1; shift
@@ -34,7 +33,7 @@ run_case() {  # name, command...
 # same NAME REFERENCE SCALE: NAME's last frame within 1e-12 of REFERENCE's
 # (velocities over SCALE m/s).
 same() {
-  "$python" "$compare" "$(last_frame "$work/$2")" "$(last_frame "$work/$1")" 1e-12 "$3" "$1" || failures=$((failures+1))
+  "$python" "$compare" "$work/$2" "$work/$1" 1e-12 "$3" "$1" || failures=$((failures+1))
 }
 
 frames=(--set case.vtk_format=binary)
@@ -63,6 +62,15 @@ check_family() {  # label, velocity scale, layouts, -- case arguments
 check_family dam "$dam_u" "2 1,2,1" "3 1,3,1" "4 2,2,1" "4 1,4,1" -- "${dam[@]}"
 check_family still "$still_u" "2 0,0,0" "3 1,1,3" "4 2,2,1" "4 2,1,2" -- "${still[@]}"
 check_family flow "$flow_u" "2 2,1,1" "4 2,2,1" "4 4,1,1" -- "${flow[@]}"
+
+# Over ranks the frames are a .pvtp of one piece per rank, in the run's
+# folder (the comparisons above read them with vtkXMLPPolyDataReader).
+pieces=$(ls "$work/dam.np3.1x3x1"/vtk/fluid_000001_*.vtp 2>/dev/null | wc -l)
+if grep -q 'fluid_000001.pvtp' "$work/dam.np3.1x3x1/fluid.pvd" && [ "$pieces" -eq 3 ]; then
+  echo "ok   dam pieces: fluid.pvd lists .pvtp frames of 3 pieces on 3 ranks"
+else
+  echo "FAIL dam pieces: expected fluid_000001.pvtp in fluid.pvd and 3 pieces, got $pieces"; failures=$((failures+1))
+fi
 
 # The particles did cross the cut planes: the dam break's neighbour lists
 # were rebuilt (each rebuild moves the particles that left a box to their
