@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "agreed_failure.hpp"
+
 #include "byte_buffer.hpp"
 #include "errors.hpp"
 #include "drag_kick.hpp"
@@ -103,14 +105,7 @@ void DemSolver::check_decomposition(const Decomposition& d, double reach) {
 
 void DemSolver::agree_on_failure(const std::function<void()>& check) const {
   if (!exchange_) return check();
-  std::string mine;
-  try {
-    check();
-  } catch (const NumericalError& e) {
-    mine = e.what();
-  }
-  const std::string first = exchange_->comm().first_message(mine);
-  if (!first.empty()) throw NumericalError(first);
+  parallel::agree_on_numerical_failure(exchange_->comm(), check);
 }
 
 WallLoads DemSolver::wall_loads() const {

@@ -1,11 +1,11 @@
 #include "sphere_exchange.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
 #include "byte_buffer.hpp"
+#include "halo_swaps.hpp"
 
 namespace laden::dem {
 
@@ -91,60 +91,15 @@ void SphereExchange::migrate_one_box(ParticleStore& p, ContactRecords& records) 
 
 void SphereExchange::build_halo(ParticleStore& p) {
   p.drop_halo();
-  swaps_.clear();
-  const auto& grid = d_.grid;
-  const double pad = reach_ * (1.0 + 1e-9);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (grid.counts()[axis] == 1) continue;
-    const std::size_t present = p.size();  // owned and the halo of earlier axes
-    const double lo = grid.box_lo(axis), hi = grid.box_hi(axis);
-    for (int side : {-1, 1}) {
-      Swap swap;
-      swap.to = grid.neighbour(axis, side);
-      swap.from = grid.neighbour(axis, -side);
-      ByteWriter out;
-      if (swap.to >= 0)
-        for (std::size_t i = 0; i < present; ++i) {
-          const double x = axis == 0 ? p.position[i].x : axis == 1 ? p.position[i].y : p.position[i].z;
-          if (side < 0 ? x < lo + pad : x >= hi - pad) swap.send.push_back(static_cast<std::uint32_t>(i));
-        }
-      out.put(static_cast<std::uint64_t>(swap.send.size()));
-      for (std::uint32_t i : swap.send) pack_sphere(p, i, out);
-      const std::vector<char> in_bytes = d_.comm.exchange(swap.to, out.take(), swap.from);
-      swap.first = p.size();
-      if (!in_bytes.empty()) {
-        ByteReader in(in_bytes);
-        swap.count = in.get<std::uint64_t>();
-        for (std::size_t k = 0; k < swap.count; ++k) unpack_sphere(p, in);
-      }
-      swaps_.push_back(std::move(swap));
-    }
-  }
+  swaps_ = parallel::build_halo_swaps(
+      d_.comm, d_.grid, reach_, p.position, [&](std::uint32_t i, ByteWriter& out) { pack_sphere(p, i, out); },
+      [&](ByteReader& in) { unpack_sphere(p, in); });
   // Halo copies are not integrated: no force of their own.
   for (std::size_t i = p.owned(); i < p.size(); ++i) p.force[i] = p.torque[i] = p.external_force[i] = Vec3{};
 }
 
 void SphereExchange::update_halo(ParticleStore& p) const {
-  constexpr std::size_t per_sphere = 3 * sizeof(Vec3);  // position, velocity, angular velocity
-  for (const Swap& swap : swaps_) {
-    // Both sides know the counts from the halo build: one message each way.
-    out_.resize(swap.to >= 0 ? swap.send.size() * per_sphere : 0);
-    char* o = out_.data();
-    for (std::uint32_t i : swap.send) {
-      for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
-        std::memcpy(o, v, sizeof(Vec3));
-        o += sizeof(Vec3);
-      }
-    }
-    in_.resize(swap.count * per_sphere);
-    d_.comm.exchange(swap.to, out_, swap.from, in_);
-    const char* r = in_.data();
-    for (std::size_t k = swap.first; k < swap.first + swap.count; ++k)
-      for (Vec3* v : {&p.position[k], &p.velocity[k], &p.angular_velocity[k]}) {
-        std::memcpy(v, r, sizeof(Vec3));
-        r += sizeof(Vec3);
-      }
-  }
+  parallel::update_halo_swaps(d_.comm, swaps_, out_, in_, p.position, p.velocity, p.angular_velocity);
 }
 
 void write_records(const ContactRecords& records, ByteWriter& out) {

@@ -23,6 +23,7 @@
 
 #include "byte_buffer.hpp"
 #include "communicator.hpp"
+#include "halo_swaps.hpp"
 #include "contact_pair_list.hpp"
 #include "particle_store.hpp"
 #include "rank_grid.hpp"
@@ -66,16 +67,11 @@ class SphereExchange {
   std::size_t halo_messages() const { return swaps_.size(); }
 
  private:
-  struct Swap {
-    int to = -1, from = -1;
-    std::vector<std::uint32_t> send;  // indices sent
-    std::size_t first = 0, count = 0; // where the received copies lie
-  };
   void migrate_one_box(ParticleStore& p, ContactRecords& records) const;
 
   Decomposition d_;
   double reach_;
-  std::vector<Swap> swaps_;
+  std::vector<parallel::HaloSwap> swaps_;
   mutable std::vector<char> out_, in_;  // update_halo's buffers, kept between steps
 };
 

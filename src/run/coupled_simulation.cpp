@@ -39,8 +39,8 @@ class CoupledSimulation final : public Simulation, private CoupledProbe {
       return;
     }
     if (decomposition && decomposition->comm.distributed())
-      config.fail("fluid.method", fmt::format("\"none\" in a run over {} ranks (the SPH and FVM fluids and their "
-                                              "couplings run on one rank for now)",
+      config.fail("fluid.method", fmt::format("\"none\", or \"sph\" without solids, in a run over {} ranks (the "
+                                              "FVM fluid and a fluid's coupling with solids run on one rank for now)",
                                               decomposition->comm.size()));
     settings_ = coupling::coupling_settings_from_config(config, 1.0);
     fluid_gravity_ = config.vec3("fluid.gravity");

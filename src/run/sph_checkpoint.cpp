@@ -6,11 +6,9 @@
 
 namespace laden::run {
 
-void save_fluid_state(io::CheckpointWriter& out, const sph::WcsphSolver& solver) {
-  // Over ranks, every rank's particles in id order (written by rank 0), so a
-  // restart may use another rank count; on one rank they are in id order too.
-  std::vector<Vec3> reference;
-  const sph::FluidParticles p = solver.gathered_particles(reference);
+namespace {
+
+void write_fluid(io::CheckpointWriter& out, const sph::FluidParticles& p, const std::vector<Vec3>& reference) {
   out.tag("sph-fluid");
   out.value<std::uint64_t>(p.owned());
   out.array(p.position);
@@ -23,6 +21,17 @@ void save_fluid_state(io::CheckpointWriter& out, const sph::WcsphSolver& solver)
   out.array(p.acceleration);
   out.array(p.density_rate);
   out.array(reference);
+}
+
+}  // namespace
+
+void save_fluid_state(io::CheckpointWriter& out, const sph::WcsphSolver& solver) {
+  // On one rank the particles as they are (in id order, no halo); over ranks
+  // every rank's particles in id order, gathered at rank 0, so a restart may
+  // use another rank count.
+  if (!solver.exchange()) return write_fluid(out, solver.particles(), solver.neighbours().reference_positions());
+  std::vector<Vec3> reference;
+  write_fluid(out, solver.gathered_particles(reference), reference);
 }
 
 void load_fluid_state(io::CheckpointReader& in, sph::WcsphSolver& solver) {

@@ -1,13 +1,13 @@
 #include "fluid_exchange.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "byte_buffer.hpp"
+#include "halo_swaps.hpp"
 #include "errors.hpp"
 
 namespace laden::sph {
@@ -135,59 +135,14 @@ void FluidExchange::migrate_one_box(FluidParticles& p, std::vector<Vec3>& half_v
 
 void FluidExchange::build_halo(FluidParticles& p) {
   p.drop_halo();
-  swaps_.clear();
-  const auto& grid = d_.grid;
-  const double pad = depth_ * (1.0 + 1e-9);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (grid.counts()[axis] == 1) continue;
-    const std::size_t present = p.size();  // owned and the halo of earlier axes
-    const double lo = grid.box_lo(axis), hi = grid.box_hi(axis);
-    for (int side : {-1, 1}) {
-      Swap swap;
-      swap.to = grid.neighbour(axis, side);
-      swap.from = grid.neighbour(axis, -side);
-      if (swap.to >= 0)
-        for (std::size_t i = 0; i < present; ++i) {
-          const double x = coordinate(p.position[i], axis);
-          if (side < 0 ? x < lo + pad : x >= hi - pad) swap.send.push_back(static_cast<std::uint32_t>(i));
-        }
-      ByteWriter out;
-      out.put(static_cast<std::uint64_t>(swap.send.size()));
-      for (std::uint32_t i : swap.send) pack_particle(p, i, out);
-      const std::vector<char> in_bytes = d_.comm.exchange(swap.to, out.take(), swap.from);
-      swap.first = p.size();
-      if (!in_bytes.empty()) {
-        ByteReader in(in_bytes);
-        swap.count = in.get<std::uint64_t>();
-        for (std::size_t k = 0; k < swap.count; ++k) unpack_particle(p, in);
-      }
-      swaps_.push_back(std::move(swap));
-    }
-  }
+  swaps_ = parallel::build_halo_swaps(
+      d_.comm, d_.grid, depth_, p.position, [&](std::uint32_t i, ByteWriter& out) { pack_particle(p, i, out); },
+      [&](ByteReader& in) { unpack_particle(p, in); });
   for (std::size_t i = p.owned(); i < p.size(); ++i) p.external_force[i] = Vec3{};
 }
 
 void FluidExchange::update_halo(FluidParticles& p) const {
-  constexpr std::size_t per_particle = 2 * sizeof(Vec3) + 2 * sizeof(double);
-  for (const Swap& swap : swaps_) {
-    out_.resize(swap.to >= 0 ? swap.send.size() * per_particle : 0);
-    char* o = out_.data();
-    for (std::uint32_t i : swap.send) {
-      std::memcpy(o, &p.position[i], sizeof(Vec3)), o += sizeof(Vec3);
-      std::memcpy(o, &p.velocity[i], sizeof(Vec3)), o += sizeof(Vec3);
-      std::memcpy(o, &p.density[i], sizeof(double)), o += sizeof(double);
-      std::memcpy(o, &p.fluid_fraction[i], sizeof(double)), o += sizeof(double);
-    }
-    in_.resize(swap.count * per_particle);
-    d_.comm.exchange(swap.to, out_, swap.from, in_);
-    const char* r = in_.data();
-    for (std::size_t k = swap.first; k < swap.first + swap.count; ++k) {
-      std::memcpy(&p.position[k], r, sizeof(Vec3)), r += sizeof(Vec3);
-      std::memcpy(&p.velocity[k], r, sizeof(Vec3)), r += sizeof(Vec3);
-      std::memcpy(&p.density[k], r, sizeof(double)), r += sizeof(double);
-      std::memcpy(&p.fluid_fraction[k], r, sizeof(double)), r += sizeof(double);
-    }
-  }
+  parallel::update_halo_swaps(d_.comm, swaps_, out_, in_, p.position, p.velocity, p.density, p.fluid_fraction);
 }
 
 FluidParticles gather_by_id(const FluidParticles& local, const parallel::Communicator& comm,

@@ -1,9 +1,7 @@
 // The SPH fluid over MPI ranks: each rank owns the particles whose positions
 // lie in its box of the rank grid (parallel/rank_grid.hpp) and holds halo
 // copies of its neighbours' particles within `depth` of its faces, built as
-// the DEM's halo is (dem/sphere_exchange.hpp): three axes in turn, each in
-// both directions, a later axis forwarding what an earlier one brought, so
-// edge and corner neighbours arrive without messages of their own.
+// the DEM's halo is (parallel/halo_swaps.hpp).
 //
 // Border pairs are computed on both sides: the pair loop runs over owned and
 // halo particles, and the rates of the halo copies are dropped. Periodic
@@ -29,6 +27,7 @@
 
 #include "communicator.hpp"
 #include "fluid_particles.hpp"
+#include "halo_swaps.hpp"
 #include "rank_grid.hpp"
 
 namespace laden::sph {
@@ -62,16 +61,11 @@ class FluidExchange {
   std::size_t halo_count(const FluidParticles& p) const { return p.size() - p.owned(); }
 
  private:
-  struct Swap {
-    int to = -1, from = -1;
-    std::vector<std::uint32_t> send;
-    std::size_t first = 0, count = 0;
-  };
   void migrate_one_box(FluidParticles& p, std::vector<Vec3>& half_velocity, std::vector<double>& half_density) const;
 
   FluidDecomposition d_;
   double depth_;
-  std::vector<Swap> swaps_;
+  std::vector<parallel::HaloSwap> swaps_;
   mutable std::vector<char> out_, in_;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "agreed_failure.hpp"
 #include "errors.hpp"
 
 namespace laden::sph {
@@ -170,14 +171,7 @@ void WcsphSolver::agree_on_failure(double time) {
     check_stability(particles_, time, parameters_.rates.eos.reference_density, c, parameters_.limits, domain_, walls_);
   };
   if (!exchange_) return check();
-  std::string mine;
-  try {
-    check();
-  } catch (const NumericalError& e) {
-    mine = e.what();
-  }
-  const std::string first = exchange_->comm().first_message(mine);
-  if (!first.empty()) throw NumericalError(first);
+  parallel::agree_on_numerical_failure(exchange_->comm(), check);
 }
 
 FluidParticles WcsphSolver::gathered_particles(std::vector<Vec3>& reference_positions) const {
