@@ -58,6 +58,10 @@ find_package(fmt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+# Debian's libhypre-dev (no package file of its own: cmake/FindHYPRE.cmake):
+# the structured multigrid behind the FVM's hypre_* linear solvers.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(HYPRE REQUIRED)
 
 add_subdirectory(src)
 if(LADEN_BUILD_TESTS)

@@ -9,7 +9,7 @@ LADEN = $(BUILD)/src/laden
 DEPS = cmake g++ make libtomlplusplus-dev libcli11-dev libfmt-dev libeigen3-dev \
        nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev \
        python3-matplotlib python3-numpy clang libclang-rt-dev libomp-dev \
-       pybind11-dev python3-dev python3-pytest libopenmpi-dev openmpi-bin
+       pybind11-dev python3-dev python3-pytest libopenmpi-dev openmpi-bin libhypre-dev
 # VTK's Python readers for tests/cli/vtk_read_back.sh: python3-vtk9, unless
 # python3-paraview (which conflicts with it) already provides them.
 VTK_PYTHON = python3-vtk9

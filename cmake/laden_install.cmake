@@ -49,6 +49,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ladenConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/ladenConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/ladenConfig.cmake ${PROJECT_BINARY_DIR}/ladenConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindHYPRE.cmake
         DESTINATION ${package_dir})
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases ${PROJECT_SOURCE_DIR}/tools DESTINATION ${LADEN_INSTALL_DATADIR}

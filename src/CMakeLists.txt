@@ -46,6 +46,9 @@ laden_module(parallel DEPS laden_core MPI::MPI_CXX)
 laden_module(dem DEPS laden_spatial laden_parallel)
 laden_module(sph DEPS laden_spatial laden_parallel)
 laden_module(fvm DEPS laden_spatial Eigen3::Eigen)
+# hypre's structured solvers (hypre_struct_solver.cpp); hidden behind the
+# LinearSolver interface, so no hypre or MPI header reaches a dependant.
+target_link_libraries(laden_fvm PRIVATE HYPRE::HYPRE MPI::MPI_CXX)
 laden_module(coupling DEPS laden_dem laden_sph laden_fvm)
 laden_module(run DEPS laden_coupling laden_io)
 

@@ -1,6 +1,6 @@
 // Interface of the linear solvers behind the FVM (momentum Helmholtz systems
-// and the pressure equation), chosen by name so a PETSc adaptor can be added
-// for MPI runs without touching the solver.
+// and the pressure equation), chosen by name, so a library for MPI runs
+// (hypre, hypre_struct_solver.hpp) plugs in without touching the solver.
 //
 // Convergence is judged on the normalised residual as OpenFOAM defines it,
 //   sum|b - A x| / (sum|A x - A xbar| + sum|b - A xbar| + 1e-20),
@@ -43,7 +43,8 @@ class LinearSolver {
 };
 
 // Names: "multigrid_cg" (CG preconditioned by a geometric multigrid V-cycle,
-// the default), "jacobi_cg", "eigen_cg_diagonal", "eigen_cg_ichol".
+// the default), "jacobi_cg", "eigen_cg_diagonal", "eigen_cg_ichol", and
+// hypre's "hypre_pfmg_cg" (hypre_struct_solver.hpp).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name);
 std::vector<std::string> linear_solver_names();
 
