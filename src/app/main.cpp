@@ -1,4 +1,6 @@
 // The laden command line: run, check, help, --version.
+#include <malloc.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -54,6 +56,11 @@ void print_keys() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SuperLU_dist, which Debian's hypre links, switches off glibc's mmap of
+  // large blocks when it loads (mallopt); the freed arrays of a neighbour
+  // rebuild then stay in the heap (+9 MB peak resident on a 27,648-particle
+  // SPH run). laden keeps glibc's default.
+  mallopt(M_MMAP_MAX, 65536);
   // MPI when started by mpirun (mpi_session.hpp); a plain start stays one rank.
   const parallel::MpiSession mpi(argc, argv);
   const bool speaks = parallel::Communicator::world().rank() == 0;  // one message per run, not per rank
