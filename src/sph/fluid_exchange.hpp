@@ -58,7 +58,6 @@ class FluidExchange {
   void build_halo(FluidParticles& p);
   // New positions, velocities, densities and fluid fractions of the copies.
   void update_halo(FluidParticles& p) const;
-  std::size_t halo_count(const FluidParticles& p) const { return p.size() - p.owned(); }
 
  private:
   void migrate_one_box(FluidParticles& p, std::vector<Vec3>& half_velocity, std::vector<double>& half_density) const;

@@ -32,10 +32,11 @@ void FluidPairList::build(std::span<const Vec3> positions, const std::vector<Wal
   for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = static_cast<std::uint32_t>(k);
   const CellList::OrderedCoordinates sorted = stencil ? fine.ordered_coordinates() : CellList::OrderedCoordinates{};
   const double *sx = sorted.x.data(), *sy = sorted.y.data(), *sz = sorted.z.data();
-  // By sorted index: a halo copy (only pairs with an owned partner are listed).
-  std::vector<std::uint8_t> copy(n, 0);
-  for (std::size_t k = 0; k < n; ++k) copy[k] = order_[k] >= owned ? 1 : 0;
+  // By sorted index: a halo copy (only pairs with an owned partner are
+  // listed); empty on one rank, which has none.
   const bool any_copy = owned < n;
+  std::vector<std::uint8_t> copy(any_copy ? n : 0, 0);
+  for (std::size_t k = 0; k < copy.size(); ++k) copy[k] = order_[k] >= owned ? 1 : 0;
 
   // Each thread gathers the partners of a contiguous block of sorted
   // particles; the blocks are then concatenated in order, so the list does
